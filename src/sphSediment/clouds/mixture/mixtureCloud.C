@@ -179,12 +179,7 @@ void Foam::SPH::mixtureCloud::initialiseSediment()
 
     if (conservation_ == conservationType::conservative)
     {
-        sedVol_.setSize(n, 0);
-        dsedVoldt_.setSize(n, 0);
-        for (label i = 0; i < nFluid_; ++i)
-        {
-            sedVol_[i] = alphaS_[i]*volume(i);
-        }
+        setConservedAmounts();
     }
 
     Info<< "    sediment " << sediment_->name() << ": volume "
@@ -258,6 +253,15 @@ void Foam::SPH::mixtureCloud::compactUnderOwnWeight()
 
 Foam::scalar Foam::SPH::mixtureCloud::volume(const label i) const
 {
+    return
+        conservation_ == conservationType::conservative
+      ? sedVol_[i] + waterMass_[i]/rho_[i]
+      : paperVolume(i);
+}
+
+
+Foam::scalar Foam::SPH::mixtureCloud::paperVolume(const label i) const
+{
     // Eq. (12) with constant rho^s: only the water part is compressible
     const scalar a = alphaS_[i];
     const scalar rhoS = sediment_->rho();
@@ -267,23 +271,36 @@ Foam::scalar Foam::SPH::mixtureCloud::volume(const label i) const
 }
 
 
-Foam::scalar Foam::SPH::mixtureCloud::alphaFromSedimentVolume
-(
-    const label i,
-    const scalar s
-) const
+void Foam::SPH::mixtureCloud::setConservedAmounts()
 {
-    // alpha DeltaV(alpha) = s with DeltaV of eq. (12) is the quadratic
-    //   V0 (rhoS - rho0) alpha^2 + (V0 rho0 - s (rhoS - rhof)) alpha - s rhof = 0
-    // whose root in [0, 1) is taken in a cancellation-free form
-    const scalar rhoS = sediment_->rho();
-    const scalar rho0 = eos_->rho0();
-    const scalar rhoF = rho_[i];
-    const scalar A = V0_[i]*(rhoS - rho0);
-    const scalar B = V0_[i]*rho0 - s*(rhoS - rhoF);
-    const scalar C = -s*rhoF;
-    const scalar disc = sqrt(max(B*B - 4*A*C, 0));
-    return B >= 0 ? -2*C/(B + disc) : (disc - B)/(2*A);
+    const label n = x_.size();
+    sedVol_.setSize(n, 0);
+    dsedVoldt_.setSize(n, 0);
+    waterMass_.setSize(n, 0);
+    partialDensity_.setSize(n, 0);
+    for (label i = 0; i < nFluid_; ++i)
+    {
+        const scalar V = paperVolume(i);
+        sedVol_[i] = alphaS_[i]*V;
+        waterMass_[i] = (1 - alphaS_[i])*rho_[i]*V;
+    }
+}
+
+
+Foam::scalar Foam::SPH::mixtureCloud::updateFromConservedAmounts
+(
+    const label i
+)
+{
+    const scalar V = waterMass_[i]/partialDensity_[i];
+    const scalar alphaMax = sediment_->alphaMax();
+    const scalar s = min(max(sedVol_[i], 0), alphaMax*V);
+    const scalar clipped = sedVol_[i] - s;
+
+    sedVol_[i] = s;
+    alphaS_[i] = s/V;
+    rho_[i] = waterMass_[i]/(V - s);
+    return clipped;
 }
 
 
@@ -477,8 +494,12 @@ void Foam::SPH::mixtureCloud::mixtureRates(const label a)
         dsedVoldt_[a] = -V_[a]*sedFlux;
     }
 
+    // Eq. (16): the paper form writes it as the rate of rho^f with eq. (18)'s
+    // d(alpha^s)/dt; the conservative form advances (1 - alpha^s) rho^f
     drhodt_[a] =
-        rho_[a]*(water.continuity + dalphaSdt_[a]/alphaF) + water.diffusion;
+        conservative
+      ? alphaF*(rho_[a]*water.continuity + water.diffusion)
+      : rho_[a]*(water.continuity + dalphaSdt_[a]/alphaF) + water.diffusion;
 
     // Non-drag accelerations; the drag exchange is applied in advanceFields
     dudt_[a] = pressureForce/rho_[a] + viscous/alphaF + g_;
@@ -584,6 +605,8 @@ void Foam::SPH::mixtureCloud::reorderFluid(const labelList& newToOld)
     {
         permuteFirst(sedVol_, newToOld);
         permuteFirst(dsedVoldt_, newToOld);
+        permuteFirst(waterMass_, newToOld);
+        permuteFirst(partialDensity_, newToOld);
     }
 }
 
@@ -605,6 +628,8 @@ void Foam::SPH::mixtureCloud::compactFluid(const boolList& keep)
         {
             compactFirst(sedVol_, keep);
             compactFirst(dsedVoldt_, keep);
+            compactFirst(waterMass_, keep);
+            compactFirst(partialDensity_, keep);
         }
     }
     singlePhaseCloud::compactFluid(keep);
@@ -676,6 +701,7 @@ Foam::label Foam::SPH::mixtureCloud::nSedimentFields() const
             alphaS_.size(), label(Us_.size()), V0_.size(), sedVol_.size(),
             dalphaSdt_.size(), dsedVoldt_.size(), label(dUsdt_.size()),
             alphaS0_.size(), label(Us0_.size()), sedVol0_.size(),
+            waterMass_.size(), partialDensity_.size(),
             V_.size(), Ps_.size(), muS_.size(), beta_.size()
         }
     )
@@ -703,6 +729,21 @@ void Foam::SPH::mixtureCloud::storeOldState()
 
 void Foam::SPH::mixtureCloud::advanceFields(const scalar dt, const bool fromOld)
 {
+    const scalarField& alphaStart = fromOld ? alphaS0_ : alphaS_;
+    const bool conservative =
+        hasSediment() && conservation_ == conservationType::conservative;
+    if (conservative)
+    {
+        // The partial water density advances from its start value, taken
+        // before the base class overwrites rho^f
+        const scalarField& rhoStart = fromOld ? rho0_ : rho_;
+        for (label i = 0; i < nFluid_; ++i)
+        {
+            partialDensity_[i] =
+                (1 - alphaStart[i])*rhoStart[i] + dt*drhodt_[i];
+        }
+    }
+
     // rho^f (and the DBC wall density), and u^f without drag
     singlePhaseCloud::advanceFields(dt, fromOld);
     if (!hasSediment()) return;
@@ -710,24 +751,19 @@ void Foam::SPH::mixtureCloud::advanceFields(const scalar dt, const bool fromOld)
     advanceVelocities(dt, fromOld);
 
     const scalar alphaMax = sediment_->alphaMax();
-    const scalarField& alphaStart = fromOld ? alphaS0_ : alphaS_;
-    const bool conservative = conservation_ == conservationType::conservative;
     const scalarField& sedStart = fromOld ? sedVol0_ : sedVol_;
 
     scalar clipped = 0;
     for (label i = 0; i < nFluid_; ++i)
     {
-        scalar a;
         if (conservative)
         {
             sedVol_[i] = sedStart[i] + dt*dsedVoldt_[i];
-            a = alphaFromSedimentVolume(i, sedVol_[i]);
-        }
-        else
-        {
-            a = alphaStart[i] + dt*dalphaSdt_[i];
+            clipped += updateFromConservedAmounts(i);
+            continue;
         }
 
+        const scalar a = alphaStart[i] + dt*dalphaSdt_[i];
         const scalar bounded = min(max(a, 0), alphaMax);
         if (bounded != a)
         {
@@ -737,10 +773,6 @@ void Foam::SPH::mixtureCloud::advanceFields(const scalar dt, const bool fromOld)
             clipped += unclipped - bounded*volume(i);
         }
         alphaS_[i] = bounded;
-        if (conservative)
-        {
-            sedVol_[i] = bounded*volume(i);
-        }
     }
     clippedVolume_ += clipped;
 }

@@ -59,7 +59,13 @@ Description
         ds_a/dt = -DeltaV_a sum_b DeltaV_b (j_a + j_b).gradW,
         j = alpha^s (u^s - u^f),
     between fluid particles (none through walls), which keeps the total to
-    round-off.
+    round-off.  The same form keeps each particle's water mass
+    m^f = (1 - alpha^s) rho^f DeltaV constant: eq. (16) advances the partial
+    water density (1 - alpha^s) rho^f, DeltaV = m^f/((1 - alpha^s) rho^f),
+    alpha^s = s/DeltaV and rho^f = m^f/(DeltaV - s) -- sediment moving into
+    a particle compresses its water, which is what makes the mixture volume
+    incompressible.  (Using eq. 18's rate in eq. 16 while s is advanced by
+    the flux would create or destroy water wherever the two rates differ.)
 
     Walls: the wall boundary model sets the water state; the sediment state
     of a wall particle is extrapolated from the fluid like the pressure
@@ -145,6 +151,8 @@ private:
             vectorField Us_;
             scalarField V0_;        //!< Initial volume DeltaV0
             scalarField sedVol_;    //!< s = alpha^s DeltaV (conservative)
+            scalarField waterMass_; //!< m^f = (1 - alpha^s) rho^f DeltaV,
+                                    //   constant (conservative)
 
             scalarField dalphaSdt_;
             scalarField dsedVoldt_;
@@ -155,6 +163,8 @@ private:
             scalarField sedVol0_;
 
             // Per-evaluation work fields
+            scalarField partialDensity_; //!< (1 - alpha^s) rho^f advanced
+                                         //   (conservative)
             scalarField V_;         //!< DeltaV of eq. (12)
             scalarField Ps_;        //!< Sediment normal stress
             scalarField muS_;       //!< Sediment effective viscosity
@@ -184,12 +194,19 @@ private:
         //  of the sediment above (column by column)
         void compactUnderOwnWeight();
 
-        //- DeltaV of eq. (12) of particle i
+        //- DeltaV of particle i: eq. (12) (paper form), or the volume of
+        //  its sediment plus its water, s + m^f/rho^f (conservative form)
         scalar volume(const label i) const;
 
-        //- alpha^s of particle i holding sediment volume s (exact inverse
-        //  of s = alpha^s DeltaV(alpha^s))
-        scalar alphaFromSedimentVolume(const label i, const scalar s) const;
+        //- DeltaV of eq. (12) of particle i
+        scalar paperVolume(const label i) const;
+
+        //- Conservative form: s and m^f from alpha^s, rho^f and eq. (12)
+        void setConservedAmounts();
+
+        //- Conservative form: alpha^s and rho^f from the advanced s, m^f
+        //  and partial water density; returns the sediment volume clipped
+        scalar updateFromConservedAmounts(const label i);
 
         //- Per-particle closures: V, P^s, mu^s, beta; wall sediment state
         void updateClosures();

@@ -55,19 +55,17 @@ void Foam::SPH::mixtureCloud::readSedimentState()
 
     if (conservation_ == conservationType::conservative)
     {
-        dsedVoldt_.setSize(n, 0);
-        if (isFile(stateDir()/"sedimentVolume"))
+        if (isFile(stateDir()/"waterMass"))
         {
             readStateField("sedimentVolume", sedVol_);
+            readStateField("waterMass", waterMass_);
+            dsedVoldt_.setSize(n, 0);
+            partialDensity_.setSize(n, 0);
         }
         else
         {
             // A state of the paper form continued conservatively
-            sedVol_.setSize(n, 0);
-            for (label i = 0; i < nFluid_; ++i)
-            {
-                sedVol_[i] = alphaS_[i]*volume(i);
-            }
+            setConservedAmounts();
         }
     }
 
@@ -173,6 +171,7 @@ void Foam::SPH::mixtureCloud::writeStateFields
     if (sedVol_.size())
     {
         writeStateField(dir, "sedimentVolume", sedVol_);
+        writeStateField(dir, "waterMass", waterMass_);
     }
 
     state.add("clippedVolume", clippedVolume_);
