@@ -21,6 +21,15 @@ namespace functionObjects
 void Foam::functionObjects::sphFront::writeFileHeader(Ostream& os)
 {
     writeHeader(os, "SPH front position along " + Foam::name(direction_));
+    if (!fieldName_.empty())
+    {
+        writeHeader
+        (
+            os,
+            "of the particles with " + fieldName_ + " >= "
+          + Foam::name(threshold_)
+        );
+    }
     writeCommented(os, "Time");
     writeTabbed(os, "front");
     writeTabbed(os, "particles");
@@ -43,7 +52,10 @@ Foam::functionObjects::sphFront::sphFront
     direction_(1, 0, 0),
     box_(),
     useBox_(false),
-    minNeighbours_(0)
+    minNeighbours_(0),
+    fieldName_(),
+    threshold_(0),
+    dict_()
 {
     read(dict);
     writeFileHeader(file());
@@ -74,7 +86,53 @@ bool Foam::functionObjects::sphFront::read(const dictionary& dict)
     }
     minNeighbours_ = dict.getOrDefault<label>("minNeighbours", 0);
 
+    fieldName_ = dict.getOrDefault<word>("field", word::null);
+    if (fieldName_.empty())
+    {
+        if (dict.found("threshold"))
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entry 'threshold' in dictionary " << dict.name()
+                << " needs the entry 'field' (the particle field the"
+                << " threshold applies to)" << exit(FatalIOError);
+        }
+    }
+    else
+    {
+        threshold_ = dict.get<scalar>("threshold");
+    }
+    dict_ = dict;
+
     return true;
+}
+
+
+Foam::tmp<Foam::scalarField>
+Foam::functionObjects::sphFront::particleValues
+(
+    const SPH::sphCloud& cloud
+) const
+{
+    const SPH::particleWriter::fields f(cloud.outputFields());
+    const label n = cloud.nFluid();
+
+    if (f.scalars.found(fieldName_))
+    {
+        return tmp<scalarField>::New(SubList<scalar>(*f.scalars[fieldName_], n));
+    }
+    if (f.vectors.found(fieldName_))
+    {
+        return mag(vectorField(SubList<vector>(*f.vectors[fieldName_], n)));
+    }
+
+    wordList valid(f.scalars.sortedToc());
+    valid.append(f.vectors.sortedToc());
+    FatalIOErrorInFunction(dict_)
+        << "Unknown particle field " << fieldName_ << " (entry 'field' in"
+        << " dictionary " << dict_.name() << ") for the cloud "
+        << cloud.name() << nl << "    Valid fields: " << valid
+        << exit(FatalIOError);
+    return nullptr;
 }
 
 
@@ -100,6 +158,12 @@ bool Foam::functionObjects::sphFront::write()
     const bool countNeighbours =
         minNeighbours_ > 0 && start.size() > cloud.nFluid();
 
+    tmp<scalarField> tvalues;
+    if (!fieldName_.empty())
+    {
+        tvalues = particleValues(cloud);
+    }
+
     scalar front = -GREAT;
     label n = 0;
     for (label i = 0; i < cloud.nFluid(); ++i)
@@ -107,6 +171,7 @@ bool Foam::functionObjects::sphFront::write()
         const point& x = cloud.x()[i];
         if (useBox_ && !box_.contains(x)) continue;
         if (countNeighbours && start[i + 1] - start[i] < minNeighbours_) continue;
+        if (tvalues.valid() && tvalues()[i] < threshold_) continue;
 
         front = max(front, direction_ & x);
         ++n;

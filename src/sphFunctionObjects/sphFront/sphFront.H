@@ -14,8 +14,18 @@ Description
     With direction (1 0 0) it tracks a dam-break surge front; with (0 1 0)
     and a box next to the back wall it tracks the residual column height.
 
+    With a field and a threshold, only the fluid particles whose value of
+    that particle field is at least the threshold count: e.g.
+    field alpha.sediment; threshold 0.05; gives a water-sediment mixing
+    front.  The field is one of the particle fields the cloud writes
+    (sphCloud::outputFields: U, rho, p, mass, and for the mixture
+    alpha.<sediment>, U.<sediment>, U.water, p.<sediment>); a vector field
+    is compared by its magnitude.  An unknown name stops with FatalIOError
+    listing the valid ones.
+
     Writes postProcessing/<name>/<time>/sphFront.dat with columns
-    Time, front, particles (the count it was taken over).
+    Time, front, particles (the count it was taken over; front is nan when
+    no particle qualifies).
 
 Usage
     In system/controlDict:
@@ -30,6 +40,9 @@ Usage
             direction   (1 0 0);
             box         (0 0 -1) (0.01 1 1);    // optional
             minNeighbours 0;                    // optional, ignore spray
+            field       alpha.sediment;         // optional particle field
+            threshold   0.05;                   // required with field:
+                                                // particles with value >= it
         }
     }
     \endverbatim
@@ -45,9 +58,15 @@ SourceFiles
 #include "fvMeshFunctionObject.H"
 #include "writeFile.H"
 #include "boundBox.H"
+#include "scalarField.H"
 
 namespace Foam
 {
+namespace SPH
+{
+    class sphCloud;
+}
+
 namespace functionObjects
 {
 
@@ -73,10 +92,26 @@ class sphFront
         //- Particles with fewer neighbours than this are ignored
         label minNeighbours_;
 
+        //- Optional particle field the particles are selected by (empty:
+        //  every fluid particle counts)
+        word fieldName_;
+
+        //- Particles with fieldName_ >= threshold_ count
+        scalar threshold_;
+
+        //- The function object's dictionary, for the error on an unknown
+        //  field (checked once the cloud exists)
+        dictionary dict_;
+
 
     // Private Member Functions
 
         void writeFileHeader(Ostream& os);
+
+        //- The values of fieldName_ at the particles (magnitude of a
+        //  vector field); FatalIOError listing the valid names if the
+        //  cloud has no such field
+        tmp<scalarField> particleValues(const SPH::sphCloud& cloud) const;
 
 
 public:

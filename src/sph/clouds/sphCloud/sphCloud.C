@@ -411,6 +411,14 @@ Foam::scalar Foam::SPH::sphCloud::totalMass() const
 }
 
 
+Foam::SPH::particleWriter::fields Foam::SPH::sphCloud::outputFields() const
+{
+    particleWriter::fields f;
+    collectOutputFields(f);
+    return f;
+}
+
+
 Foam::scalar Foam::SPH::sphCloud::maxSpeed() const
 {
     scalar result = 0;

@@ -425,6 +425,12 @@ public:
             //- Largest fluid speed
             scalar maxSpeed() const;
 
+            //- The per-particle fields every particle writer gets, by the
+            //  names they are written under (U, rho, p, mass, id and the
+            //  derived cloud's, e.g. alpha.sediment); read-only views of
+            //  the cloud's storage, fluid particles first
+            particleWriter::fields outputFields() const;
+
 
         // Evolution (used by the time schemes)
 
