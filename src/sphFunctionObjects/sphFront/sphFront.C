@@ -4,6 +4,7 @@
 
 #include "sphFront.H"
 #include "sphCloud.H"
+#include "sphFunctionObjectTools.H"
 #include "addToRunTimeSelectionTable.H"
 
 namespace Foam
@@ -107,35 +108,6 @@ bool Foam::functionObjects::sphFront::read(const dictionary& dict)
 }
 
 
-Foam::tmp<Foam::scalarField>
-Foam::functionObjects::sphFront::particleValues
-(
-    const SPH::sphCloud& cloud
-) const
-{
-    const SPH::particleWriter::fields f(cloud.outputFields());
-    const label n = cloud.nFluid();
-
-    if (f.scalars.found(fieldName_))
-    {
-        return tmp<scalarField>::New(SubList<scalar>(*f.scalars[fieldName_], n));
-    }
-    if (f.vectors.found(fieldName_))
-    {
-        return mag(vectorField(SubList<vector>(*f.vectors[fieldName_], n)));
-    }
-
-    wordList valid(f.scalars.sortedToc());
-    valid.append(f.vectors.sortedToc());
-    FatalIOErrorInFunction(dict_)
-        << "Unknown particle field " << fieldName_ << " (entry 'field' in"
-        << " dictionary " << dict_.name() << ") for the cloud "
-        << cloud.name() << nl << "    Valid fields: " << valid
-        << exit(FatalIOError);
-    return nullptr;
-}
-
-
 bool Foam::functionObjects::sphFront::execute()
 {
     return true;
@@ -144,15 +116,7 @@ bool Foam::functionObjects::sphFront::execute()
 
 bool Foam::functionObjects::sphFront::write()
 {
-    const auto* cloudPtr = mesh_.cfindObject<SPH::sphCloud>(cloudName_);
-    if (!cloudPtr)
-    {
-        FatalErrorInFunction
-            << "No SPH cloud " << cloudName_ << " in the mesh registry;"
-            << " available: " << mesh_.sortedNames<SPH::sphCloud>()
-            << exit(FatalError);
-    }
-    const SPH::sphCloud& cloud = *cloudPtr;
+    const SPH::sphCloud& cloud = sphTools::lookupCloud(mesh_, cloudName_);
 
     const labelList& start = cloud.search().neighbourStart();
     const bool countNeighbours =
@@ -161,7 +125,7 @@ bool Foam::functionObjects::sphFront::write()
     tmp<scalarField> tvalues;
     if (!fieldName_.empty())
     {
-        tvalues = particleValues(cloud);
+        tvalues = sphTools::particleField(cloud, fieldName_, dict_, "field");
     }
 
     scalar front = -GREAT;

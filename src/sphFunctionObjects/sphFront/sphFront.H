@@ -58,15 +58,9 @@ SourceFiles
 #include "fvMeshFunctionObject.H"
 #include "writeFile.H"
 #include "boundBox.H"
-#include "scalarField.H"
 
 namespace Foam
 {
-namespace SPH
-{
-    class sphCloud;
-}
-
 namespace functionObjects
 {
 
@@ -107,11 +101,6 @@ class sphFront
     // Private Member Functions
 
         void writeFileHeader(Ostream& os);
-
-        //- The values of fieldName_ at the particles (magnitude of a
-        //  vector field); FatalIOError listing the valid names if the
-        //  cloud has no such field
-        tmp<scalarField> particleValues(const SPH::sphCloud& cloud) const;
 
 
 public:
