@@ -5,6 +5,7 @@
 #include "sphMeshFields.H"
 #include "sphCloud.H"
 #include "mixtureCloud.H"
+#include "sphFunctionObjectTools.H"
 #include "zeroGradientFvPatchFields.H"
 #include "addToRunTimeSelectionTable.H"
 
@@ -18,28 +19,15 @@ namespace functionObjects
 }
 
 
-// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
-
-namespace
-{
-
-//- Thickness of the mesh in its empty directions (1 for a 3D mesh): the
-//  factor from a particle's volume per unit thickness (dp^nDim) to a volume
-Foam::scalar emptyThickness(const Foam::fvMesh& mesh)
-{
-    using namespace Foam;
-
-    scalar thickness = 1;
-    const Vector<label>& solD = mesh.solutionD();
-    const vector span(mesh.bounds().span());
-    for (direction d = 0; d < vector::nComponents; ++d)
-    {
-        if (solD[d] < 0) thickness *= span[d];
-    }
-    return thickness;
-}
-
-} // End anonymous namespace
+const Foam::Enum
+<
+    Foam::functionObjects::sphMeshFields::projectionType
+>
+Foam::functionObjects::sphMeshFields::projectionNames
+({
+    { projectionType::binning, "binning" },
+    { projectionType::kernel, "kernel" },
+});
 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
@@ -107,6 +95,160 @@ Foam::functionObjects::sphMeshFields::meshField
 }
 
 
+Foam::scalar Foam::functionObjects::sphMeshFields::cellSize
+(
+    const SPH::sphCloud& cloud,
+    const scalar thickness
+) const
+{
+    const scalar meanCellV = gSum(mesh_.V())/max(mesh_.nCells(), 1);
+    return pow(meanCellV/thickness, 1.0/cloud.nDim());
+}
+
+
+void Foam::functionObjects::sphMeshFields::checkCellSize
+(
+    const SPH::sphCloud& cloud,
+    const scalar thickness
+)
+{
+    if (cellSizeChecked_ || projection_ != projectionType::binning)
+    {
+        return;
+    }
+    cellSizeChecked_ = true;
+
+    const scalar particleV = pow(cloud.dp(), cloud.nDim())*thickness;
+    const scalar meanCellV = gSum(mesh_.V())/max(mesh_.nCells(), 1);
+    if (meanCellV < 2*particleV)
+    {
+        WarningInFunction
+            << "The mean cell volume " << meanCellV << " holds only "
+            << meanCellV/particleV << " particle volumes dp^"
+            << cloud.nDim() << (cloud.nDim() < 3 ? " x thickness" : "")
+            << " = " << particleV << ":" << nl
+            << "    the cell binning of " << name()
+            << " is noisy and may clip alpha; cells of a few dp are best,"
+            << " or projection kernel" << endl;
+    }
+}
+
+
+void Foam::functionObjects::sphMeshFields::particleWeights
+(
+    const SPH::sphCloud& cloud,
+    const label i,
+    const scalar hp,
+    DynamicList<label>& cells,
+    DynamicList<scalar>& weights
+)
+{
+    cells.clear();
+    weights.clear();
+
+    const point& x = cloud.x()[i];
+    const label own = mesh_.findCell(x);
+    if (own < 0)
+    {
+        return;
+    }
+
+    if (projection_ == projectionType::kernel)
+    {
+        if (!centreTree_.valid())
+        {
+            treeBoundBox bb(mesh_.bounds());
+            bb.inflate(1e-4);
+            centreTree_.reset
+            (
+                new indexedOctree<treeDataPoint>
+                (
+                    treeDataPoint(mesh_.cellCentres()),
+                    bb, 8, 10, 3.0
+                )
+            );
+        }
+
+        // Distances in the solved directions only: in a 2D mesh the cell
+        // centres lie on the mid-plane, the particle may not
+        const Vector<label>& solD = mesh_.solutionD();
+        point centre(x);
+        for (direction d = 0; d < vector::nComponents; ++d)
+        {
+            if (solD[d] < 0) centre[d] = mesh_.bounds().centre()[d];
+        }
+
+        const SPH::kernel& W = cloud.kern();
+        const scalar radius = W.qMax()*hp;
+
+        // The particle and its mirror images across the sides of the
+        // mesh's bounding box within the support: the part of the kernel
+        // beyond a side is folded back inside, so that particles filling a
+        // box fill its cells uniformly up to the walls
+        const boundBox& bb = mesh_.bounds();
+        DynamicList<point> images(8);
+        images.append(centre);
+        for (direction d = 0; d < vector::nComponents; ++d)
+        {
+            if (solD[d] < 0) continue;
+            const label nImages = images.size();
+            for (const scalar side : {bb.min()[d], bb.max()[d]})
+            {
+                if (mag(centre[d] - side) >= radius) continue;
+                for (label k = 0; k < nImages; ++k)
+                {
+                    point image(images[k]);
+                    image[d] = 2*side - image[d];
+                    images.append(image);
+                }
+            }
+        }
+
+        // Every cell an image reaches is within the support of the
+        // particle itself (an image is farther from the inside)
+        const labelList near(centreTree_->findSphere(centre, sqr(radius)));
+        const vectorField& C = mesh_.cellCentres();
+        const scalarField& V = mesh_.V();
+
+        scalar sum = 0;
+        for (const label celli : near)
+        {
+            point c(C[celli]);
+            for (direction d = 0; d < vector::nComponents; ++d)
+            {
+                if (solD[d] < 0) c[d] = centre[d];
+            }
+            scalar w = 0;
+            for (const point& image : images)
+            {
+                w += W.w(mag(c - image)/hp);
+            }
+            w *= V[celli];
+            if (w > 0)
+            {
+                cells.append(celli);
+                weights.append(w);
+                sum += w;
+            }
+        }
+        if (sum > 0)
+        {
+            for (scalar& w : weights)
+            {
+                w /= sum;
+            }
+            return;
+        }
+        cells.clear();
+        weights.clear();
+    }
+
+    // Binning, or no cell centre within the kernel's support
+    cells.append(own);
+    weights.append(1);
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::functionObjects::sphMeshFields::sphMeshFields
@@ -119,7 +261,10 @@ Foam::functionObjects::sphMeshFields::sphMeshFields
     fvMeshFunctionObject(name, runTime, dict),
     writeFile(mesh_, name, typeName, dict),
     cloudName_("sphCloud"),
-    cellSizeChecked_(false)
+    projection_(projectionType::binning),
+    givenSmoothingLength_(0),
+    cellSizeChecked_(false),
+    centreTree_()
 {
     read(dict);
     writeFileHeader(file());
@@ -134,6 +279,30 @@ bool Foam::functionObjects::sphMeshFields::read(const dictionary& dict)
     writeFile::read(dict);
 
     cloudName_ = dict.getOrDefault<word>("cloud", "sphCloud");
+    const word projection(dict.getOrDefault<word>("projection", "binning"));
+    if (!projectionNames.found(projection))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Unknown projection " << projection << " (entry 'projection'"
+            << " in dictionary " << dict.name() << ")" << nl
+            << "    Valid projections: " << projectionNames.sortedToc()
+            << exit(FatalIOError);
+    }
+    projection_ = projectionNames[projection];
+
+    givenSmoothingLength_ = 0;
+    if
+    (
+        dict.readIfPresent("smoothingLength", givenSmoothingLength_)
+     && !(givenSmoothingLength_ > 0)
+    )
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'smoothingLength' " << givenSmoothingLength_
+            << " in dictionary " << dict.name() << " must be > 0"
+            << exit(FatalIOError);
+    }
+    cellSizeChecked_ = false;
 
     return true;
 }
@@ -152,15 +321,7 @@ bool Foam::functionObjects::sphMeshFields::write()
         return true;
     }
 
-    const auto* cloudPtr = mesh_.cfindObject<SPH::sphCloud>(cloudName_);
-    if (!cloudPtr)
-    {
-        FatalErrorInFunction
-            << "No SPH cloud " << cloudName_ << " in the mesh registry;"
-            << " available: " << mesh_.sortedNames<SPH::sphCloud>()
-            << exit(FatalError);
-    }
-    const SPH::sphCloud& cloud = *cloudPtr;
+    const SPH::sphCloud& cloud = sphTools::lookupCloud(mesh_, cloudName_);
 
     // Phases: a mixture cloud names them; a single-phase cloud is water
     const auto* mixture = dynamic_cast<const SPH::mixtureCloud*>(&cloud);
@@ -168,29 +329,17 @@ bool Foam::functionObjects::sphMeshFields::write()
     const word waterName(mixture ? mixture->water().name() : word("water"));
     const word sedimentName(withSediment ? mixture->sediment().name() : word());
 
-    const scalar thickness = emptyThickness(mesh_);
+    const scalar thickness = sphTools::emptyThickness(mesh_);
     const scalarField& V = mesh_.V();
     const label nCells = mesh_.nCells();
+    checkCellSize(cloud, thickness);
 
-    if (!cellSizeChecked_)
-    {
-        cellSizeChecked_ = true;
-        const scalar particleV = pow(cloud.dp(), cloud.nDim())*thickness;
-        const scalar meanCellV = gSum(V)/max(nCells, 1);
-        if (meanCellV < 2*particleV)
-        {
-            WarningInFunction
-                << "The mean cell volume " << meanCellV << " holds only "
-                << meanCellV/particleV << " particle volumes dp^"
-                << cloud.nDim() << (cloud.nDim() < 3 ? " x thickness" : "")
-                << " = " << particleV << ":" << nl
-                << "    the cell binning of " << name()
-                << " is noisy and may clip alpha; cells of a few dp are best"
-                << endl;
-        }
-    }
+    const scalar hp =
+        givenSmoothingLength_ > 0
+      ? givenSmoothingLength_
+      : max(cloud.h(), cellSize(cloud, thickness));
 
-    // Sums over the particles of each cell
+    // Weighted sums over the particles given to each cell
     scalarField sedVol(nCells, 0);
     scalarField watVol(nCells, 0);
     scalarField totVol(nCells, 0);
@@ -199,6 +348,8 @@ bool Foam::functionObjects::sphMeshFields::write()
     vectorField watMom(nCells, Zero);
     scalarField pSum(nCells, 0);
 
+    DynamicList<label> cells;
+    DynamicList<scalar> weights;
     label nOutside = 0;
     scalar particleSediment = 0, particleWater = 0;
     for (label i = 0; i < cloud.nFluid(); ++i)
@@ -208,21 +359,26 @@ bool Foam::functionObjects::sphMeshFields::write()
         particleSediment += a*dV;
         particleWater += (1 - a)*dV;
 
-        const label celli = mesh_.findCell(cloud.x()[i]);
-        if (celli < 0)
+        particleWeights(cloud, i, hp, cells, weights);
+        if (cells.empty())
         {
             ++nOutside;
             continue;
         }
-        sedVol[celli] += a*dV;
-        watVol[celli] += (1 - a)*dV;
-        totVol[celli] += dV;
-        count[celli] += 1;
-        watMom[celli] += ((1 - a)*dV)*cloud.u()[i];
-        pSum[celli] += dV*cloud.p()[i];
-        if (withSediment)
+        forAll(cells, k)
         {
-            sedMom[celli] += (a*dV)*mixture->Us()[i];
+            const label celli = cells[k];
+            const scalar w = weights[k];
+            sedVol[celli] += w*a*dV;
+            watVol[celli] += w*(1 - a)*dV;
+            totVol[celli] += w*dV;
+            count[celli] += w;
+            watMom[celli] += (w*(1 - a)*dV)*cloud.u()[i];
+            pSum[celli] += w*dV*cloud.p()[i];
+            if (withSediment)
+            {
+                sedMom[celli] += (w*a*dV)*mixture->Us()[i];
+            }
         }
     }
 
@@ -291,7 +447,12 @@ bool Foam::functionObjects::sphMeshFields::write()
     written.append(UW.name());
     written.append(p.name());
 
-    Log << type() << ' ' << name() << " write:";
+    Log << type() << ' ' << name() << " (" << projectionNames[projection_];
+    if (projection_ == projectionType::kernel)
+    {
+        Log << ", smoothing length " << hp;
+    }
+    Log << ") write:";
     for (const word& fieldName : written)
     {
         Log << ' ' << fieldName;
