@@ -447,12 +447,12 @@ bool Foam::functionObjects::sphMeshFields::write()
     written.append(UW.name());
     written.append(p.name());
 
-    Log << type() << ' ' << name() << " (" << projectionNames[projection_];
+    Log << type() << ' ' << name() << " write (" << projectionNames[projection_];
     if (projection_ == projectionType::kernel)
     {
         Log << ", smoothing length " << hp;
     }
-    Log << ") write:";
+    Log << "):";
     for (const word& fieldName : written)
     {
         Log << ' ' << fieldName;
