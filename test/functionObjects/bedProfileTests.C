@@ -100,6 +100,7 @@ TEST_CASE("sphBedProfile: the profile of a stepped bed", "[functionObjects][bedP
     // Every sediment particle is in the bed
     CHECK(std::abs(r[5] - t*cloud.sedimentVolume()) < 1e-12*r[5]);
     CHECK(r[6] == nBed);
+    CHECK(r[7] == 0);
 }
 
 

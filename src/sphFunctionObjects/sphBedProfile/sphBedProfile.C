@@ -37,7 +37,7 @@ void Foam::functionObjects::sphBedProfile::writeFileHeader(Ostream& os)
         const char* column
       : {
             "crest", "crestPosition", "bedArea", "bedVolume", "bedSediment",
-            "bedParticles"
+            "bedParticles", "suspendedSediment"
         }
     )
     {
@@ -309,25 +309,30 @@ bool Foam::functionObjects::sphBedProfile::write()
     const label n = nBins();
     scalarField h(n, -GREAT);
     labelList count(n, 0);
-    scalar bedVolume = 0, bedSediment = 0;
+    scalar bedVolume = 0, bedSediment = 0, suspendedSediment = 0;
     label bedParticles = 0;
 
     for (label i = 0; i < cloud.nFluid(); ++i)
     {
         const point& x = cloud.x()[i];
-        if (values[i] < threshold_) continue;
         if (useBox_ && !box_.contains(x)) continue;
-
         const scalar s = direction_ & x;
         if (s < sMin_ || s > sMax_) continue;
-        const label bini = min(label((s - sMin_)/binWidth_), n - 1);
 
+        const scalar dV = cloud.particleVolume(i)*thickness;
+        const scalar sediment = mixture ? mixture->alphaS()[i]*dV : 0;
+        if (values[i] < threshold_)
+        {
+            suspendedSediment += sediment;
+            continue;
+        }
+
+        const label bini = min(label((s - sMin_)/binWidth_), n - 1);
         h[bini] = max(h[bini], (heightDirection_ & x) + halfDp);
         ++count[bini];
 
-        const scalar dV = cloud.particleVolume(i)*thickness;
         bedVolume += dV;
-        bedSediment += mixture ? mixture->alphaS()[i]*dV : 0;
+        bedSediment += sediment;
         ++bedParticles;
     }
 
@@ -363,7 +368,7 @@ bool Foam::functionObjects::sphBedProfile::write()
     }
     file()
         << tab << bedArea << tab << bedVolume << tab << bedSediment
-        << tab << bedParticles << endl;
+        << tab << bedParticles << tab << suspendedSediment << endl;
 
     if (time_.writeTime())
     {

@@ -31,13 +31,16 @@ Description
     - bedVolume: sum of the bed particles' volumes DeltaV [m^3] (times the
       mesh thickness in 2D, so that bedVolume ~ bedArea x thickness for a
       bed without holes), and bedSediment: their sediment volume
-      sum alpha^s DeltaV [m^3].
+      sum alpha^s DeltaV [m^3];
+    - suspendedSediment: the sediment volume of the other fluid particles
+      (field below the threshold: in suspension) [m^3]; bedSediment +
+      suspendedSediment is the cloud's sediment volume (in the box).
 
     Output (OpenFOAM's layout):
     - postProcessing/<name>/<startTime>/sphBedProfile.dat: one row per
       execution of the function object (its writeControl, default every
       step): Time, crest, crestPosition, bedArea, bedVolume, bedSediment,
-      bedParticles;
+      bedParticles, suspendedSediment;
     - postProcessing/<name>/<time>/bedProfile.dat at the case's write times
       (Time::writeTime()): one row per bin: s (bin centre), h, h - base,
       bed particles in the bin.  The start time is not sampled (function
