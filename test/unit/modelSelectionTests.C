@@ -8,6 +8,7 @@
 #include "densityDiffusionModel.H"
 #include "wallBoundary.H"
 #include "timeScheme.H"
+#include "sphTurbulenceModel.H"
 #include "sphTestErrors.H"
 
 using namespace Foam;
@@ -99,6 +100,31 @@ TEST_CASE("each family selects its models by name", "[selection]")
 
     // Only the "none" model of density diffusion is inactive
     CHECK_FALSE(SPH::densityDiffusionModel::New(modelEntry("densityDiffusion", "none"), 0.01)->active());
+
+    dictionary nutCoeffs;
+    nutCoeffs.add("nut", 1e-4);
+    for (const word name : {"laminar", "Smagorinsky", "constantEddyViscosity"})
+    {
+        CHECK(SPH::sphTurbulenceModel::New(modelEntry("turbulence", name, nutCoeffs), 0.01)->type() == name);
+    }
+    CHECK_FALSE(SPH::sphTurbulenceModel::New(modelEntry("turbulence", "laminar"), 0.01)->active());
+}
+
+
+TEST_CASE("Smagorinsky eddy viscosity of a simple shear", "[selection][turbulence]")
+{
+    // u = (gamma y, 0, 0): D_xy = gamma/2, sqrt(2 D:D) = gamma, so
+    // nu_t = (Cs delta dp)^2 gamma
+    const scalar gamma = 7.5, dp = 0.004, Cs = 0.15, delta = 1.5;
+    dictionary coeffs;
+    coeffs.add("Cs", Cs);
+    coeffs.add("delta", delta);
+    autoPtr<SPH::sphTurbulenceModel> model =
+        SPH::sphTurbulenceModel::New(modelEntry("turbulence", "Smagorinsky", coeffs), dp);
+    const symmTensor D(0, 0.5*gamma, 0, 0, 0, 0);
+    CHECK(model->nut(D) == Approx(sqr(Cs*delta*dp)*gamma).epsilon(1e-12));
+    // A pure rotation has no strain: no eddy viscosity
+    CHECK(model->nut(symmTensor::zero) == 0);
 }
 
 

@@ -22,6 +22,7 @@ autoPtr<SPH::sphCloud> cloudPtr
     SPH::sphCloud::New(cloudName, mesh, sphProperties)
 );
 SPH::sphCloud& sphParticles = cloudPtr.ref();
+Info<< "Active terms: " << sphParticles.activeTerms() << nl << endl;
 
 // Largest step allowed by the user, as in OpenFOAM's adjustable-time solvers
 const scalar maxDeltaT

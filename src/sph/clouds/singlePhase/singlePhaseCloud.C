@@ -26,8 +26,16 @@ Foam::SPH::singlePhaseCloud::singlePhaseCloud
     const dictionary& dict
 )
 :
-    sphCloud(cloudName, mesh, dict)
-{}
+    sphCloud(cloudName, mesh, dict),
+    turbulence_(sphTurbulenceModel::New(dict, dp_)),
+    nut_(),
+    maxNut_(0)
+{
+    if (turbulence_->active())
+    {
+        nut_.setSize(x_.size(), 0);
+    }
+}
 
 
 // * * * * * * * * * * * * * Protected Member Functions  * * * * * * * * * * //
@@ -91,6 +99,8 @@ void Foam::SPH::singlePhaseCloud::wallRates()
 
 void Foam::SPH::singlePhaseCloud::computeRates()
 {
+    updateEddyViscosity([this](const label b) { return m_[b]/rho_[b]; });
+
     #pragma omp parallel for schedule(static)
     for (label a = 0; a < nFluid_; ++a)
     {
@@ -98,6 +108,49 @@ void Foam::SPH::singlePhaseCloud::computeRates()
     }
 
     wallRates();
+}
+
+void Foam::SPH::singlePhaseCloud::collectOutputFields
+(
+    particleWriter::fields& f
+) const
+{
+    sphCloud::collectOutputFields(f);
+    if (nut_.size())
+    {
+        f.scalars.insert("nut", &nut_);
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::scalar Foam::SPH::singlePhaseCloud::deltaT(const scalar maxDeltaT)
+{
+    scalar dt = sphCloud::deltaT(maxDeltaT);
+    if (maxNut_ > VSMALL && 0.125*sqr(h_)/maxNut_ < dt)
+    {
+        dt = 0.125*sqr(h_)/maxNut_;
+        deltaTLimiter_ = "turbulent viscosity";
+    }
+    return dt;
+}
+
+
+Foam::wordList Foam::SPH::singlePhaseCloud::activeTerms() const
+{
+    DynamicList<word> terms;
+    terms.append("pressure");
+    terms.append("viscosity(" + viscosity_->type() + ")");
+    if (densityDiffusion_->active())
+    {
+        terms.append("densityDiffusion(" + densityDiffusion_->type() + ")");
+    }
+    if (turbulence_->active())
+    {
+        terms.append("turbulence(" + turbulence_->type() + ")");
+    }
+    return wordList(terms);
 }
 
 // ************************************************************************* //

@@ -14,6 +14,14 @@ Description
     part with the state set by the wall boundary model; in the continuity
     equation they move with the wall (at rest).
 
+    With a turbulence model (turbulence Smagorinsky) the eddy viscosity
+    nu_t of each fluid particle, from the SPH strain rate of the water
+    velocity at the start of the evaluation, adds Morris's term with the
+    pair mean (nu_t,a + nu_t,b)/2 (nu_t,a for a wall neighbour):
+        4 m_b nu_t,ab (r_ab.gradW) u_ab / ((rho_a + rho_b)(r_ab^2 + 0.01 h^2))
+    to the selected viscous term, and bounds the step by
+    0.125 h^2/max(nu_t).  The field nut is written with the particles.
+
 Usage
     \verbatim
     cloudType       singlePhase;
@@ -31,6 +39,7 @@ SourceFiles
 #define sph_singlePhaseCloud_H
 
 #include "sphCloud.H"
+#include "sphTurbulenceModel.H"
 
 namespace Foam
 {
@@ -61,7 +70,25 @@ protected:
         };
 
 
+    // Protected Data
+
+        //- Sub-particle turbulence of the water (laminar: inactive)
+        autoPtr<sphTurbulenceModel> turbulence_;
+
+        //- Eddy viscosity of the fluid particles, 0 on walls (allocated
+        //  only with an active turbulence model; recomputed at every
+        //  evaluation, so it is not carried through reordering)
+        scalarField nut_;
+
+        //- Largest nut_ of the last evaluation
+        scalar maxNut_;
+
+
     // Protected Member Functions
+
+        //- nut_ from the water strain rate, V_b = volumeOf(b)
+        template<class Volume>
+        void updateEddyViscosity(const Volume& volumeOf);
 
         //- The water terms of fluid particle a: the one pair loop of every
         //  cloud type.  volumeOf(b) gives V_b; extra(b, bIsWall, pair, Vb,
@@ -86,6 +113,9 @@ protected:
 
         //- All pair interactions
         virtual void computeRates();
+
+        //- Add nut to the written fields when turbulence is active
+        virtual void collectOutputFields(particleWriter::fields& f) const;
 
         //- The terms of fluidRates' acceleration of particle a, for the
         //  blow-up diagnosis (singlePhaseCloudDiagnosis.C)
@@ -115,6 +145,18 @@ public:
 
     //- Destructor
     virtual ~singlePhaseCloud() = default;
+
+
+    // Member Functions
+
+        //- The sphCloud step bounded by the eddy viscosity
+        virtual scalar deltaT(const scalar maxDeltaT);
+
+        //- The terms this scene evaluates (printed by the solver at start)
+        virtual wordList activeTerms() const;
+
+        //- Eddy viscosity (empty unless turbulence is active)
+        const scalarField& nut() const noexcept { return nut_; }
 };
 
 

@@ -460,6 +460,10 @@ public:
             //- The stable time step, at most maxDeltaT
             virtual scalar deltaT(const scalar maxDeltaT);
 
+            //- The terms the scene evaluates, e.g. (pressure
+            //  viscosity(Morris) drag(WenYu)); the solver prints them
+            virtual wordList activeTerms() const = 0;
+
             //- Which limit set the last time step
             const word& deltaTLimiter() const noexcept
             {

@@ -19,7 +19,8 @@ void checkSphDict(const Foam::dictionary& dict)
     wordList subDicts
     ({
         "FoamFile", "water", "equationOfState", "viscosity",
-        "densityDiffusion", "wallBoundary", "drag", "sedimentStress"
+        "densityDiffusion", "wallBoundary", "drag", "sedimentStress",
+        "turbulence", "turbulentDispersion"
     });
     wordList phases(1, word("water"));
     if (dict.found("phases") && !dict.isDict("phases"))

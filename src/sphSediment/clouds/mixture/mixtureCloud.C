@@ -72,6 +72,7 @@ Foam::SPH::mixtureCloud::mixtureCloud
     sediment_(nullptr),
     drag_(nullptr),
     stress_(nullptr),
+    dispersion_(nullptr),
     dragIntegration_
     (
         dragIntegrationNames.getOrDefault
@@ -81,7 +82,10 @@ Foam::SPH::mixtureCloud::mixtureCloud
     ),
     conservation_
     (
-        conservationNames.getOrDefault("sedimentConservation", dict, conservationType::paper)
+        conservationNames.getOrDefault
+        (
+            "sedimentConservation", dict, conservationType::conservative
+        )
     ),
     residualAlpha_(1e-6),
     clippedVolume_(0),
@@ -99,6 +103,16 @@ Foam::SPH::mixtureCloud::mixtureCloud
         sediment_.reset(new phase(dict, sedimentName, phase::kind::dispersed));
         drag_ = dragModel::New(dict, *sediment_, *water_);
         stress_ = sedimentStressModel::New(dict, *sediment_, *water_);
+        dispersion_ = turbulentDispersionModel::New(dict);
+        if (dispersion_->active() && !turbulence_->active())
+        {
+            FatalIOErrorInFunction(dict)
+                << "turbulentDispersion " << dispersion_->type() << " in "
+                << dict.name() << " needs an eddy viscosity, but turbulence"
+                << " is " << turbulence_->type() << nl
+                << "    set turbulence Smagorinsky, or turbulentDispersion none"
+                << nl << exit(FatalIOError);
+        }
         residualAlpha_ =
             getBoundedOrDefault(dict, "residualAlpha", 1e-6, 0, 0.1, false, true);
 
@@ -117,14 +131,7 @@ Foam::SPH::mixtureCloud::mixtureCloud
         }
     }
 
-    Info<< "    active terms: pressure, water viscosity ("
-        << viscosity_->type() << ")"
-        << (densityDiffusion_->active() ? ", density diffusion" : "")
-        << (hasSediment() ? ", drag (" + drag_->type() + ")" : std::string())
-        << (hasSediment() && stress_->active()
-            ? ", sediment stress (" + stress_->type() + ")" : std::string())
-        << nl
-        << "    sediment fields allocated: " << nSedimentFields() << nl << endl;
+    Info<< "    sediment fields allocated: " << nSedimentFields() << nl << endl;
 }
 
 
@@ -147,6 +154,8 @@ void Foam::SPH::mixtureCloud::initialiseSediment()
     Ps_.setSize(n, 0);
     muS_.setSize(n, 0);
     beta_.setSize(n, 0);
+    shearRate_.setSize(n, 0);
+    shearPull_.setSize(n, Zero);
 
     for (label i = 0; i < nFluid_; ++i)
     {
@@ -429,13 +438,23 @@ void Foam::SPH::mixtureCloud::mixtureRates(const label a)
     const bool stress =
         stress_->active() && alphaS_[a] >= stress_->alphaMinFriction();
     const bool conservative = conservation_ == conservationType::conservative;
+    const bool disperse = dispersion_->active();
+    const scalar Da = disperse ? dispersion_->diffusivity(nut_[a]) : 0;
 
     const scalar alphaA = alphaS_[a];
     const vector slipA = u_[a] - Us_[a];       // u^f - u^s
-    const vector fluxA = -alphaA*slipA;        // j = alpha^s (u^s - u^f)
 
     scalar alphaDivUs = 0, alphaAdvection = 0, sedFlux = 0;
-    vector sedimentPressure(Zero), sedimentShear(Zero), usAdvection(Zero);
+    // Turbulent dispersion: div(D_t grad alpha^s), the SPH Laplacian
+    //   sum_b V_b (D_a + D_b)(alpha_a - alpha_b) F r^2/(r^2 + 0.01 h^2)
+    scalar dispersion = 0;
+    vector sedimentPressure(Zero), usAdvection(Zero);
+
+    // The shear term sum_b k_ab (u^s_b - u^s_a), k_ab >= 0, split into its
+    // diagonal sum_b k_ab and its pull sum_b k_ab u^s_b, so that
+    // advanceVelocities can take u^s_a implicitly (no viscous step limit)
+    scalar shearDiagonal = 0;
+    vector shearPull(Zero);
 
     // The sediment terms, in the water terms' pair loop
     auto sedimentTerms = [&]
@@ -448,14 +467,31 @@ void Foam::SPH::mixtureCloud::mixtureRates(const label a)
     )
     {
         const vector usB = bIsWall ? vector::zero : Us_[b];
-        alphaDivUs += Vb*((Us_[a] - usB) & gradW);
-        alphaAdvection += Vb*(alphaA - alphaS_[b])*(slipA & gradW);
         usAdvection += (Vb*(slipA & gradW))*(Us_[a] - usB);
+
+        if (!conservative)
+        {
+            alphaDivUs += Vb*((Us_[a] - usB) & gradW);
+            alphaAdvection += Vb*(alphaA - alphaS_[b])*(slipA & gradW);
+        }
+        if (disperse && !bIsWall)
+        {
+            const scalar Db = dispersion_->diffusivity(nut_[b]);
+            dispersion +=
+                Vb*(Da + Db)*(alphaA - alphaS_[b])*pair.F*pair.r2
+               /(pair.r2 + eta2);
+        }
 
         if (conservative && !bIsWall)
         {
-            const vector fluxB = alphaS_[b]*(Us_[b] - u_[b]);
-            sedFlux += Vb*((fluxA + fluxB) & gradW);
+            // Sediment crosses from a to b where the mean drift
+            // u^s - u^f points along gradW (towards b), carrying the
+            // upwind particle's alpha^s: a particle without sediment
+            // cannot give any, whatever its neighbour's flux
+            const vector drift = 0.5*((Us_[a] - u_[a]) + (Us_[b] - u_[b]));
+            const scalar driftGradW = drift & gradW;
+            const scalar alphaUpwind = driftGradW > 0 ? alphaA : alphaS_[b];
+            sedFlux += Vb*2*alphaUpwind*driftGradW;
         }
 
         if (stress)
@@ -469,10 +505,10 @@ void Foam::SPH::mixtureCloud::mixtureRates(const label a)
             {
                 // Harmonic mean: no stress from a clear-water neighbour
                 const scalar muAB = 2*muS_[a]*muS_[b]/muSum;
-                const vector usAB = Us_[a] - Us_[b];   // walls: mirrored
-                sedimentShear +=
-                    (Vb*2*muAB*pair.r2*pair.F/((pair.r2 + eta2)*alphaPair))
-                   *usAB;
+                const scalar k =
+                   -Vb*2*muAB*pair.r2*pair.F/((pair.r2 + eta2)*alphaPair);
+                shearDiagonal += k;
+                shearPull += k*Us_[b];                 // walls: mirrored
             }
         }
     };
@@ -488,10 +524,13 @@ void Foam::SPH::mixtureCloud::mixtureRates(const label a)
 
     const scalar alphaF = 1 - alphaA;
 
-    dalphaSdt_[a] = alphaA*alphaDivUs - alphaAdvection;
     if (conservative)
     {
-        dsedVoldt_[a] = -V_[a]*sedFlux;
+        dsedVoldt_[a] = V_[a]*(dispersion - sedFlux);
+    }
+    else
+    {
+        dalphaSdt_[a] = alphaA*alphaDivUs - alphaAdvection + dispersion;
     }
 
     // Eq. (16): the paper form writes it as the rate of rho^f with eq. (18)'s
@@ -501,11 +540,12 @@ void Foam::SPH::mixtureCloud::mixtureRates(const label a)
       ? alphaF*(rho_[a]*water.continuity + water.diffusion)
       : rho_[a]*(water.continuity + dalphaSdt_[a]/alphaF) + water.diffusion;
 
-    // Non-drag accelerations; the drag exchange is applied in advanceFields
+    // Accelerations without drag and sediment shear, which
+    // advanceVelocities applies
     dudt_[a] = pressureForce/rho_[a] + viscous/alphaF + g_;
-    dUsdt_[a] =
-        (pressureForce + sedimentPressure + sedimentShear)/rhoS
-      + g_ - usAdvection;
+    dUsdt_[a] = (pressureForce + sedimentPressure)/rhoS + g_ - usAdvection;
+    shearRate_[a] = shearDiagonal/rhoS;
+    shearPull_[a] = shearPull/rhoS;
 }
 
 
@@ -518,49 +558,36 @@ void Foam::SPH::mixtureCloud::advanceVelocities
     const vectorField& ufStart = fromOld ? u0_ : u_;
     const vectorField& usStart = fromOld ? Us0_ : Us_;
     const scalar rhoS = sediment_->rho();
-    const bool implicitDrag = dragIntegration_ == dragIntegrationType::implicit;
+    const bool implicit = dragIntegration_ == dragIntegrationType::implicit;
 
     #pragma omp parallel for schedule(static)
     for (label i = 0; i < nFluid_; ++i)
     {
+        // Drag rates of u^f and u^s, and the shear rate of u^s
         const scalar cf = beta_[i]/((1 - alphaS_[i])*rho_[i]);
         const scalar cs = beta_[i]/(max(alphaS_[i], residualAlpha_)*rhoS);
-        const vector r0 = ufStart[i] - usStart[i];
+        const scalar C = shearRate_[i];
 
-        if (!implicitDrag)
+        // Start values advanced by the explicit accelerations
+        const vector Af = ufStart[i] + dt*dudt_[i];
+        const vector As = usStart[i] + dt*(dUsdt_[i] + shearPull_[i]);
+
+        if (!implicit)
         {
-            u_[i] = ufStart[i] + dt*(dudt_[i] - cf*r0);
-            Us_[i] = usStart[i] + dt*(dUsdt_[i] + cs*r0);
+            const vector r0 = ufStart[i] - usStart[i];
+            u_[i] = Af - dt*cf*r0;
+            Us_[i] = As + dt*(cs*r0 - C*usStart[i]);
             continue;
         }
 
-        // Exact relaxation of the slip with frozen non-drag accelerations;
-        // the drag-free combination M = u^f/c_f + u^s/c_s moves explicitly
-        const scalar lambda = cf + cs;
-        const vector da = dudt_[i] - dUsdt_[i];
-        vector r;
-        if (lambda*dt > 1e-8)
-        {
-            const scalar e = exp(-lambda*dt);
-            r = r0*e + da*((1 - e)/lambda);
-        }
-        else
-        {
-            r = r0 + dt*(da - lambda*r0);
-        }
-
-        if (cf > VSMALL)
-        {
-            const scalar wf = 1/cf, ws = 1/cs;
-            const vector M =
-                ufStart[i]*wf + usStart[i]*ws + dt*(dudt_[i]*wf + dUsdt_[i]*ws);
-            u_[i] = (M + r*ws)/(wf + ws);
-        }
-        else
-        {
-            u_[i] = ufStart[i] + dt*dudt_[i];
-        }
-        Us_[i] = u_[i] - r;
+        // Backward Euler in u^f, u^s (L-stable: any drag and any
+        // sediment viscosity, however stiff, without a step limit):
+        //   (1 + p) u^f - p u^s           = Af
+        //   -q u^f + (1 + q + r) u^s      = As,   p, q, r = dt (cf, cs, C)
+        const scalar p = dt*cf, q = dt*cs, r = dt*C;
+        const scalar det = 1 + p + q + r + p*r;
+        u_[i] = (Af*(1 + q + r) + As*p)/det;
+        Us_[i] = (As*(1 + p) + Af*q)/det;
     }
 }
 
@@ -576,6 +603,7 @@ void Foam::SPH::mixtureCloud::computeRates()
     }
 
     updateClosures();
+    updateEddyViscosity([this](const label b) { return V_[b]; });
 
     #pragma omp parallel for schedule(static)
     for (label a = 0; a < nFluid_; ++a)
@@ -601,6 +629,8 @@ void Foam::SPH::mixtureCloud::reorderFluid(const labelList& newToOld)
     permuteFirst(Ps_, newToOld);
     permuteFirst(muS_, newToOld);
     permuteFirst(beta_, newToOld);
+    permuteFirst(shearRate_, newToOld);
+    permuteFirst(shearPull_, newToOld);
     if (sedVol_.size())
     {
         permuteFirst(sedVol_, newToOld);
@@ -624,6 +654,8 @@ void Foam::SPH::mixtureCloud::compactFluid(const boolList& keep)
         compactFirst(Ps_, keep);
         compactFirst(muS_, keep);
         compactFirst(beta_, keep);
+        compactFirst(shearRate_, keep);
+        compactFirst(shearPull_, keep);
         if (sedVol_.size())
         {
             compactFirst(sedVol_, keep);
@@ -659,6 +691,24 @@ Foam::scalar Foam::SPH::mixtureCloud::extraWaveSpeed() const
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::wordList Foam::SPH::mixtureCloud::activeTerms() const
+{
+    wordList terms(singlePhaseCloud::activeTerms());
+    if (!hasSediment()) return terms;
+
+    terms.append("drag(" + drag_->type() + ")");
+    if (stress_->active())
+    {
+        terms.append("sedimentStress(" + stress_->type() + ")");
+    }
+    if (dispersion_->active())
+    {
+        terms.append("turbulentDispersion(" + dispersion_->type() + ")");
+    }
+    return terms;
+}
+
 
 Foam::scalar Foam::SPH::mixtureCloud::particleVolume(const label i) const
 {
@@ -702,7 +752,8 @@ Foam::label Foam::SPH::mixtureCloud::nSedimentFields() const
             dalphaSdt_.size(), dsedVoldt_.size(), label(dUsdt_.size()),
             alphaS0_.size(), label(Us0_.size()), sedVol0_.size(),
             waterMass_.size(), partialDensity_.size(),
-            V_.size(), Ps_.size(), muS_.size(), beta_.size()
+            V_.size(), Ps_.size(), muS_.size(), beta_.size(),
+            shearRate_.size(), label(shearPull_.size())
         }
     )
     {
@@ -787,10 +838,23 @@ Foam::scalar Foam::SPH::mixtureCloud::deltaT(const scalar maxDeltaT)
     {
         deltaTLimiter_ = "acoustic+sediment stress";
     }
-    if (maxNuS_ > VSMALL && 0.125*sqr(h_)/maxNuS_ < dt)
+    // The sediment viscosity is implicit with implicit drag integration
+    if
+    (
+        dragIntegration_ == dragIntegrationType::explicitEuler
+     && maxNuS_ > VSMALL
+     && 0.125*sqr(h_)/maxNuS_ < dt
+    )
     {
         dt = 0.125*sqr(h_)/maxNuS_;
         deltaTLimiter_ = "sediment viscosity";
+    }
+    // Explicit diffusion of alpha^s by the turbulent dispersion
+    const scalar maxDt = dispersion_->diffusivity(maxNut_);
+    if (maxDt > VSMALL && 0.125*sqr(h_)/maxDt < dt)
+    {
+        dt = 0.125*sqr(h_)/maxDt;
+        deltaTLimiter_ = "turbulent dispersion";
     }
     if
     (

@@ -42,24 +42,34 @@ Description
     - alpha^s is clipped to [0, alphaMax] after each update (the clipped
       volume is counted and reported).
 
-    Drag: the exchange between u^f and u^s is integrated exactly over the
-    step (dragIntegration implicit, the default) with the non-drag
-    accelerations frozen: the slip r = u^f - u^s relaxes as
-    r = r0 e^{-lambda dt} + (a^f - a^s)/lambda (1 - e^{-lambda dt}),
-    lambda = beta/(alpha^f rho^f) + beta/(alpha^s rho^s), while the
-    drag-free combination u^f/c_f + u^s/c_s advances explicitly.  Fine
-    grains therefore need no drag time-step limit; dragIntegration explicit
-    adds the limit dt <= 0.5/lambda.
+    Drag and sediment shear (dragIntegration implicit, the default): the
+    drag exchange between u^f and u^s and the sediment shear term, split as
+    sum_b k_ab (u^s_b - u^s_a) with k_ab >= 0 (Cleary's form), are taken by
+    backward Euler in (u^f_a, u^s_a), the neighbours' u^s_b and the other
+    accelerations at their start values -- a 2 x 2 solve per particle:
+        (1 + p) u^f - p u^s = A^f,  -q u^f + (1 + q + r) u^s = A^s,
+    p = dt beta/(alpha^f rho^f), q = dt beta/(alpha^s rho^s),
+    r = dt sum_b k_ab/rho^s.  It is L-stable, so neither fine grains (stiff
+    drag) nor a large quasi-static sediment viscosity (nuMax, which is what
+    makes a slope below the friction angle stand) limit the time step; the
+    steady states are those of the equations.  dragIntegration explicit
+    integrates both explicitly and adds dt <= 0.5/lambda (drag,
+    lambda = beta/(alpha^f rho^f) + beta/(alpha^s rho^s)) and
+    dt <= 0.125 h^2/nu^s (sediment viscosity).
 
     Sediment conservation (sedimentConservation): "paper" integrates
     eq. (18), which is not antisymmetric between particles, so the total
     sediment volume sum alpha^s DeltaV drifts; "conservative" integrates each
     particle's sediment volume s_a = alpha^s_a DeltaV_a with the pairwise
-    antisymmetric flux
-        ds_a/dt = -DeltaV_a sum_b DeltaV_b (j_a + j_b).gradW,
-        j = alpha^s (u^s - u^f),
+    antisymmetric, upwind flux
+        ds_a/dt = -DeltaV_a sum_b DeltaV_b 2 alpha^s_up (w_ab.gradW),
+        w_ab = ((u^s - u^f)_a + (u^s - u^f)_b)/2,
+    alpha^s_up that of a if w_ab.gradW > 0 (sediment leaving a) else of b,
     between fluid particles (none through walls), which keeps the total to
-    round-off.  The same form keeps each particle's water mass
+    round-off and never takes sediment from a particle that has none (the
+    central form (j_a + j_b), j = alpha^s (u^s - u^f), did: clear water
+    above a bed lost sediment it did not hold, and the clipping at 0 then
+    created 0.3 % of the bed's volume in 2 s).  The same form keeps each particle's water mass
     m^f = (1 - alpha^s) rho^f DeltaV constant: eq. (16) advances the partial
     water density (1 - alpha^s) rho^f, DeltaV = m^f/((1 - alpha^s) rho^f),
     alpha^s = s/DeltaV and rho^f = m^f/(DeltaV - s) -- sediment moving into
@@ -85,11 +95,21 @@ Usage
     drag            { type GidaspowErgunWenYu; }
     sedimentStress  { type muI; mus 0.466; mu2 0.73; I0 0.28; }
     dragIntegration implicit;           // or explicit
-    sedimentConservation paper;         // or conservative
+    sedimentConservation conservative;  // or paper (eq. 18 as printed)
     sedimentInitialisation given;       // or lithostatic: alpha^s set to
                                         // the compaction that carries the
                                         // bed's submerged weight
+    turbulence      laminar;            // or { type Smagorinsky; Cs 0.12; }
+    turbulentDispersion none;           // or { type SchmidtNumber; sigmaC 0.5; }
     \endverbatim
+
+    Turbulent dispersion (turbulentDispersion, needs turbulence): the
+    selected model's diffusivity D_t (nu_t/sigma_c) enters the sediment
+    equation as div(D_t grad alpha^s), the SPH Laplacian
+        sum_b V_b (D_a + D_b)(alpha^s_a - alpha^s_b) F r^2/(r^2 + 0.01 h^2)
+    (times DeltaV_a in the conservative form: an antisymmetric flux) --
+    the drift that the paper's S_US K nu_t grad(alpha^s) force terms give
+    once balanced by the drag (see turbulentDispersionModel.H).
     Initial alpha^s comes from the field alpha.<sediment> of the start time.
 
 SourceFiles
@@ -105,6 +125,7 @@ SourceFiles
 #include "phase.H"
 #include "dragModel.H"
 #include "sedimentStressModel.H"
+#include "turbulentDispersionModel.H"
 
 namespace Foam
 {
@@ -137,6 +158,7 @@ private:
         //- Models (sediment scenes only)
         autoPtr<dragModel> drag_;
         autoPtr<sedimentStressModel> stress_;
+        autoPtr<turbulentDispersionModel> dispersion_;
 
         dragIntegrationType dragIntegration_;
         conservationType conservation_;
@@ -169,6 +191,10 @@ private:
             scalarField Ps_;        //!< Sediment normal stress
             scalarField muS_;       //!< Sediment effective viscosity
             scalarField beta_;      //!< Drag coefficient
+            scalarField shearRate_; //!< Implicit part of the sediment shear
+                                    //   term, sum_b k_ab / rho^s [1/s]
+            vectorField shearPull_; //!< Its explicit part,
+                                    //   sum_b k_ab u^s_b / rho^s
 
         //- Diagnostics
         scalar clippedVolume_;
@@ -275,6 +301,9 @@ public:
         {
             return bool(sediment_);
         }
+
+        //- The single-phase terms, drag and sediment stress
+        virtual wordList activeTerms() const;
 
         const scalarField& alphaS() const noexcept { return alphaS_; }
         const vectorField& Us() const noexcept { return Us_; }

@@ -52,6 +52,8 @@ void Foam::SPH::mixtureCloud::readSedimentState()
     V_.setSize(n, pow(dp_, nDim_));
     muS_.setSize(n, 0);
     beta_.setSize(n, 0);
+    shearRate_.setSize(n, 0);
+    shearPull_.setSize(n, Zero);
 
     if (conservation_ == conservationType::conservative)
     {
