@@ -465,6 +465,59 @@ TEST_CASE("a water-only scene through the mixture cloud equals the single-phase 
 }
 
 
+TEST_CASE("a scene evaluates and allocates only the terms it names", "[mixture][terms]")
+{
+    auto termsOf = [](const SPH::sphCloud& c)
+    {
+        return c.activeTerms();
+    };
+    auto joined = [](const wordList& words)
+    {
+        std::string s;
+        for (const word& w : words) s += w + " ";
+        return s;
+    };
+
+    SECTION("water dam break: no turbulence, no sediment")
+    {
+        SPHtest::testCase tc("tutorials/water/damBreak", "termsWater");
+        tc.sphProperties().set("dp", 0.05715/10);
+        autoPtr<SPH::sphCloud> cloud = tc.makeCloud();
+        const wordList terms(termsOf(cloud()));
+        INFO("active terms " << joined(terms));
+        CHECK(terms.found("pressure"));
+        CHECK_FALSE(terms.found("turbulence(Smagorinsky)"));
+        CHECK(dynamic_cast<const SPH::singlePhaseCloud&>(cloud()).nut().empty());
+    }
+
+    SECTION("Smagorinsky named: nut allocated and listed")
+    {
+        SPHtest::testCase tc("tutorials/water/damBreak", "termsTurbulent");
+        tc.sphProperties().set("dp", 0.05715/10);
+        tc.sphProperties().set("turbulence", "Smagorinsky");
+        autoPtr<SPH::sphCloud> cloud = tc.makeCloud();
+        CHECK(termsOf(cloud()).found("turbulence(Smagorinsky)"));
+        CHECK(dynamic_cast<const SPH::singlePhaseCloud&>(cloud()).nut().size() == cloud->x().size());
+    }
+
+    SECTION("suspension without sediment stress: drag only")
+    {
+        SPHtest::testCase tc("test/cases/settlingColumn", "termsSuspension");
+        autoPtr<SPH::sphCloud> cloud = tc.makeCloud();
+        const wordList terms(termsOf(cloud()));
+        INFO("active terms " << joined(terms));
+        label nDrag = 0;
+        for (const word& t : terms)
+        {
+            if (t.find("drag(") == 0) ++nDrag;
+            CHECK(t.find("sedimentStress") == std::string::npos);
+            CHECK(t.find("turbulentDispersion") == std::string::npos);
+        }
+        CHECK(nDrag == 1);
+    }
+}
+
+
 TEST_CASE("bad two-phase input stops with FatalIOError", "[mixture][input]")
 {
     auto errorOf = [](const std::function<void(SPHtest::testCase&)>& change)
