@@ -95,7 +95,7 @@ def errorOf(scene, case, dp, reused):
     comparison files the first evaluation wrote)"""
     if scene == "damBreak":
         if not reused:
-            sh("sphDamBreakCompare -case . -data /work/shared/data", case, "log.compare")
+            sh("sphDamBreakCompare -case . -data " + os.path.join(here, "..", "..", "tutorials", "water", "damBreak", "data"), case, "log.compare")
         rows = list(csv.DictReader(open(os.path.join(case, "results.csv"))))
         fr = [abs(float(r["relative_difference"])) for r in rows if r["quantity"] == "front" and float(r["T"]) <= 2.5]
         hr = [abs(float(r["relative_difference"])) for r in rows if r["quantity"] == "height"]
