@@ -107,22 +107,13 @@ TEST_CASE("sediment volume: paper form drifts, conservative form does not", "[mi
             tc.sphProperties().set("sedimentConservation", form);
             tc.sphProperties().set("drag", "WenYu");
 
-            autoPtr<SPH::sphCloud> cloudPtr;
-            {
-                // alpha 0.3 above y = 0.03 m
-                volScalarField alpha
-                (
-                    IOobject("alpha.sediment", tc.runTime().timeName(), tc.mesh(),
-                        IOobject::MUST_READ, IOobject::NO_WRITE, false),
-                    tc.mesh()
-                );
-                forAll(alpha, celli)
-                {
-                    alpha[celli] = tc.mesh().C()[celli].y() > 0.03 ? 0.3 : 0;
-                }
-                alpha.write();
-            }
-            cloudPtr = tc.makeCloud();
+            // alpha 0.3 above y = 0.03 m
+            tc.setField
+            (
+                "alpha.sediment",
+                [](const point& c) { return c.y() > 0.03 ? 0.3 : 0.0; }
+            );
+            autoPtr<SPH::sphCloud> cloudPtr = tc.makeCloud();
             SPH::mixtureCloud& cloud = asMixture(cloudPtr.ref());
 
             const scalar v0 = cloud.sedimentVolume();
@@ -293,26 +284,16 @@ void setWedge
 {
     const scalar waterDepth = 0.08;
     const scalar tanTheta = std::tan(degToRad(thetaDeg));
-    const fvMesh& mesh = tc.mesh();
-    for (const word name : {"alpha.sediment", "alpha.water"})
+    auto alphaS = [=](const point& c)
     {
-        volScalarField alpha
-        (
-            IOobject(name, tc.runTime().timeName(), mesh,
-                IOobject::MUST_READ, IOobject::NO_WRITE, false),
-            mesh
-        );
-        forAll(alpha, celli)
-        {
-            const point& c = mesh.C()[celli];
-            const bool sediment = c.y() < height - c.x()*tanTheta;
-            const scalar alphaS = sediment ? 0.55 : 0;
-            alpha[celli] =
-                name == "alpha.sediment" ? alphaS
-              : c.y() < waterDepth ? 1 - alphaS : 0;
-        }
-        alpha.write();
-    }
+        return c.y() < height - c.x()*tanTheta ? 0.55 : 0.0;
+    };
+    tc.setField("alpha.sediment", alphaS);
+    tc.setField
+    (
+        "alpha.water",
+        [=](const point& c) { return c.y() < waterDepth ? 1 - alphaS(c) : 0.0; }
+    );
 }
 
 } // End anonymous namespace
@@ -398,21 +379,9 @@ TEST_CASE("turbulent dispersion spreads a sediment step as an error function", "
     dispersion.add("type", "SchmidtNumber");
     dispersion.add("sigmaC", sigmaC);
     dict.set("turbulentDispersion", dispersion);
-    for (const word name : {"alpha.sediment", "alpha.water"})
-    {
-        volScalarField alpha
-        (
-            IOobject(name, tc.runTime().timeName(), tc.mesh(),
-                IOobject::MUST_READ, IOobject::NO_WRITE, false),
-            tc.mesh()
-        );
-        forAll(alpha, celli)
-        {
-            const scalar a = tc.mesh().C()[celli].y() > y0 ? alpha0 : 0;
-            alpha[celli] = name == "alpha.sediment" ? a : 1 - a;
-        }
-        alpha.write();
-    }
+    auto alphaS = [=](const point& c) { return c.y() > y0 ? alpha0 : 0.0; };
+    tc.setField("alpha.sediment", alphaS);
+    tc.setField("alpha.water", [=](const point& c) { return 1 - alphaS(c); });
 
     autoPtr<SPH::sphCloud> cloudPtr = tc.makeCloud();
     SPH::mixtureCloud& cloud = asMixture(cloudPtr.ref());

@@ -79,19 +79,5 @@ Foam::autoPtr<Foam::SPH::sphCloud> Foam::SPHtest::testCase::makeCloud()
 
 void Foam::SPHtest::testCase::setUniform(const word& fieldName, const scalar value)
 {
-    volScalarField field
-    (
-        IOobject
-        (
-            fieldName,
-            runTime_->timeName(),
-            *mesh_,
-            IOobject::MUST_READ,
-            IOobject::NO_WRITE,
-            false
-        ),
-        *mesh_
-    );
-    field.primitiveFieldRef() = value;
-    field.write();
+    setField(fieldName, [value](const point&) { return value; });
 }

@@ -13,6 +13,7 @@ Description
 #define testCase_H
 
 #include "fvMesh.H"
+#include "volFields.H"
 #include "Time.H"
 #include "IOdictionary.H"
 #include "sphCloud.H"
@@ -59,8 +60,32 @@ public:
         return ioErrorOf([&]{ SPH::sphCloud::New("sphCloud", *mesh_, dict); });
     }
 
-    //- Set the internal field of a volScalarField of the start time to a
-    //  uniform value and write it back (before makeCloud)
+    //- Set the internal field of a volScalarField of the start time to
+    //  valueAt(cell centre) and write it back (before makeCloud)
+    template<class ValueAt>
+    void setField(const word& fieldName, const ValueAt& valueAt)
+    {
+        volScalarField field
+        (
+            IOobject
+            (
+                fieldName,
+                runTime_->timeName(),
+                *mesh_,
+                IOobject::MUST_READ,
+                IOobject::NO_WRITE,
+                false
+            ),
+            *mesh_
+        );
+        forAll(field, celli)
+        {
+            field[celli] = valueAt(mesh_->C()[celli]);
+        }
+        field.write();
+    }
+
+    //- setField with a uniform value
     void setUniform(const word& fieldName, const scalar value);
 
     //- Run the solver loop until endTime; call check(cloud) after each step
