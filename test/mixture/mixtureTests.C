@@ -486,6 +486,64 @@ TEST_CASE("a scene evaluates and allocates only the terms it names", "[mixture][
 }
 
 
+TEST_CASE("a term the scene does not name never runs: evaluation counters", "[mixture][terms]")
+{
+    // Each term's loop counts the particles it evaluates (termEvaluations,
+    // printed at the end of a run).  After a few steps every counted term
+    // is one the scene lists, every listed term has run, and a term it
+    // does not name has no count at all.
+    auto runAndCount = [](SPHtest::testCase& tc, const scalar endTime)
+    {
+        autoPtr<SPH::sphCloud> cloud = tc.makeCloud();
+        tc.run(cloud.ref(), endTime, [](const SPH::sphCloud&){});
+        const wordList terms(cloud->activeTerms());
+        const HashTable<double>& counts = cloud->termEvaluations();
+        std::string listed, counted;
+        for (const word& t : terms) listed += t + " ";
+        for (const word& t : counts.sortedToc()) counted += t + " ";
+        INFO("active: " << listed << "; counted: " << counted);
+        CHECK(counts.size() == terms.size());
+        for (const word& t : terms)
+        {
+            CHECK(counts.lookup(t, 0) > 0);
+        }
+        return HashTable<double>(counts);
+    };
+    auto hasKind = [](const HashTable<double>& counts, const std::string& kind)
+    {
+        for (const word& t : counts.toc())
+        {
+            if (t.find(kind) == 0) return true;
+        }
+        return false;
+    };
+
+    SECTION("water dam break: the water terms only")
+    {
+        SPHtest::testCase tc("tutorials/water/damBreak", "countsWater");
+        tc.sphProperties().set("dp", 0.05715/10);
+        const HashTable<double> counts = runAndCount(tc, 0.002);
+        CHECK(counts.found("pressure"));
+        CHECK_FALSE(hasKind(counts, "turbulence"));
+        CHECK_FALSE(hasKind(counts, "drag"));
+        CHECK_FALSE(hasKind(counts, "sedimentStress"));
+    }
+
+    SECTION("packed bed: contact stresses counted where grains touch")
+    {
+        SPHtest::testCase tc("test/cases/sedimentBed", "countsBed");
+        const HashTable<double> counts = runAndCount(tc, 0.002);
+        const double nDrag = counts.lookup("drag(GidaspowErgunWenYu)", 0);
+        const double nStress = counts.lookup("sedimentStress(muI)", 0);
+        // the bed fills part of the tank: stresses on fewer particles than
+        // the drag (evaluated on every particle)
+        CHECK(nStress > 0);
+        CHECK(nStress < nDrag);
+        CHECK_FALSE(hasKind(counts, "turbulentDispersion"));
+    }
+}
+
+
 TEST_CASE("bad two-phase input stops with FatalIOError", "[mixture][input]")
 {
     auto errorOf = [](const std::function<void(SPHtest::testCase&)>& change)

@@ -106,8 +106,23 @@ void Foam::SPH::singlePhaseCloud::computeRates()
     {
         fluidRates(a);
     }
+    countWaterTerms();
 
     wallRates();
+}
+
+
+void Foam::SPH::singlePhaseCloud::countWaterTerms()
+{
+    countEvaluations("pressure", nFluid_);
+    countEvaluations(termName("viscosity", viscosity_->type()), nFluid_);
+    if (densityDiffusion_->active())
+    {
+        countEvaluations
+        (
+            termName("densityDiffusion", densityDiffusion_->type()), nFluid_
+        );
+    }
 }
 
 void Foam::SPH::singlePhaseCloud::collectOutputFields
@@ -141,14 +156,14 @@ Foam::wordList Foam::SPH::singlePhaseCloud::activeTerms() const
 {
     DynamicList<word> terms;
     terms.append("pressure");
-    terms.append("viscosity(" + viscosity_->type() + ")");
+    terms.append(termName("viscosity", viscosity_->type()));
     if (densityDiffusion_->active())
     {
-        terms.append("densityDiffusion(" + densityDiffusion_->type() + ")");
+        terms.append(termName("densityDiffusion", densityDiffusion_->type()));
     }
     if (turbulence_->active())
     {
-        terms.append("turbulence(" + turbulence_->type() + ")");
+        terms.append(termName("turbulence", turbulence_->type()));
     }
     return wordList(terms);
 }

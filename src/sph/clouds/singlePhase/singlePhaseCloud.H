@@ -104,6 +104,10 @@ protected:
         //- Rates of fluid particle a
         void fluidRates(const label a);
 
+        //- Count one evaluation per fluid particle of the water terms
+        //  (pressure, viscosity, density diffusion) of a pass of the rates
+        void countWaterTerms();
+
         //- Continuity rate of wall particle w (walls that evolve density)
         void wallContinuity(const label w);
 

@@ -38,6 +38,7 @@ void Foam::SPH::singlePhaseCloud::updateEddyViscosity(const Volume& volumeOf)
         nut_[a] = turbulence_->nut(D);
         maxNut = max(maxNut, nut_[a]);
     }
+    countEvaluations(termName("turbulence", turbulence_->type()), nFluid_);
     maxNut_ = maxNut;
 }
 

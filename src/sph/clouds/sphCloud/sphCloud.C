@@ -630,7 +630,13 @@ void Foam::SPH::sphCloud::summary() const
         << "  (fluid-neighbour pairs x rate evaluations)" << nl
         << "    interactions per particle   "
         << (particleSteps_ > 0 ? interactions_/particleSteps_/timeScheme_->nEvaluations() : 0)
-        << nl << endl;
+        << nl
+        << "    term evaluations            (particle evaluations)" << nl;
+    for (const word& term : termEvaluations_.sortedToc())
+    {
+        Info<< "        " << term << ' ' << termEvaluations_[term] << nl;
+    }
+    Info<< endl;
 }
 
 // * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //

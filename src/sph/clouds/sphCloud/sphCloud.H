@@ -89,6 +89,7 @@ SourceFiles
 #include "clockTime.H"
 #include "labelVector.H"
 #include "FixedList.H"
+#include "HashTable.H"
 
 namespace Foam
 {
@@ -195,6 +196,10 @@ protected:
             //- Wall time at the first step: throughput excludes the set-up
             scalar loopStartWallTime_;
 
+            //- Particle evaluations of each term, under its activeTerms
+            //  name, counted where its loop runs
+            HashTable<double> termEvaluations_;
+
 
         // Robustness and restart (sphCloudChecks.C, sphCloudIO.C)
 
@@ -236,6 +241,20 @@ protected:
         virtual scalar extraWaveSpeed() const
         {
             return 0;
+        }
+
+        //- The name of a term in activeTerms and termEvaluations, e.g.
+        //  drag(WenYu)
+        static word termName(const word& term, const word& model)
+        {
+            return term + '(' + model + ')';
+        }
+
+        //- Count n particle evaluations of a term: called by the loop
+        //  that evaluates it, once per pass
+        void countEvaluations(const word& term, const double n)
+        {
+            termEvaluations_(term) += n;
         }
 
         //- Hydrostatic initial density, column by column
@@ -463,6 +482,14 @@ public:
             //- The terms the scene evaluates, e.g. (pressure
             //  viscosity(Morris) drag(WenYu)); the solver prints them
             virtual wordList activeTerms() const = 0;
+
+            //- Particle evaluations of each term since the start, by the
+            //  names of activeTerms: a term the scene does not name has
+            //  none (its loop never ran)
+            const HashTable<double>& termEvaluations() const noexcept
+            {
+                return termEvaluations_;
+            }
 
             //- Which limit set the last time step
             const word& deltaTLimiter() const noexcept

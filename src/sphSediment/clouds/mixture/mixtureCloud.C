@@ -73,6 +73,7 @@ Foam::SPH::mixtureCloud::mixtureCloud
     drag_(nullptr),
     stress_(nullptr),
     dispersion_(nullptr),
+
     dragIntegration_
     (
         dragIntegrationNames.getOrDefault
@@ -324,6 +325,7 @@ void Foam::SPH::mixtureCloud::updateClosures()
 
     // Fluid: volume, normal stress, drag; shear rate for mu^s
     scalar maxWave2 = 0, maxNu = 0, maxLambda = 0;
+    label nContact = 0;
 
     #pragma omp parallel for schedule(static) reduction(max:maxWave2, maxNu, maxLambda)
     for (label a = 0; a < nFluid_; ++a)
@@ -383,26 +385,14 @@ void Foam::SPH::mixtureCloud::updateClosures()
     // Sediment effective viscosity from the sediment shear rate
     if (stress_->active())
     {
-        #pragma omp parallel for schedule(static) reduction(max:maxNu)
+        #pragma omp parallel for schedule(static) reduction(max:maxNu) \
+            reduction(+:nContact)
         for (label a = 0; a < nFluid_; ++a)
         {
-            // grad u^s: G_ij = sum_b V_b (gradW)_i (u^s_b - u^s_a)_j
-            tensor G(Zero);
-            for (label k = start[a]; k < start[a + 1]; ++k)
-            {
-                const label b = nbr[k];
-                const vector rab = x_[a] - x_[b];
-                G += V_[b]*((W.F(mag(rab))*rab)*(Us_[b] - Us_[a]));
-            }
-            // Deviatoric part over the solved directions only (the empty
-            // direction of a 2D case carries no strain)
-            symmTensor D(symm(G));
-            const scalar meanRate = tr(D)/nDim_;
-            const Vector<label>& solD = mesh_.solutionD();
-            if (solD.x() > 0) D.xx() -= meanRate;
-            if (solD.y() > 0) D.yy() -= meanRate;
-            if (solD.z() > 0) D.zz() -= meanRate;
-            const scalar magD = sqrt(2*magSqr(D));
+            // mixtureRates applies the contact stresses where grains touch
+            if (alphaS_[a] >= stress_->alphaMinFriction()) ++nContact;
+
+            const scalar magD = skeletonShearRate(a);
             muS_[a] = stress_->viscosity(alphaS_[a], Ps_[a], magD);
             maxNu = max(maxNu, muS_[a]/(max(alphaS_[a], 0.1)*rhoS));
         }
@@ -425,6 +415,61 @@ void Foam::SPH::mixtureCloud::updateClosures()
     maxStressWaveSpeed_ = sqrt(maxWave2);
     maxNuS_ = maxNu;
     maxDragRate_ = maxLambda;
+
+    countEvaluations(termName("drag", drag_->type()), nFluid_);
+    if (stress_->active())
+    {
+        countEvaluations(termName("sedimentStress", stress_->type()), nContact);
+    }
+}
+
+
+Foam::scalar Foam::SPH::mixtureCloud::skeletonShearRate(const label a) const
+{
+    const labelList& start = search_.neighbourStart();
+    const labelList& nbr = search_.neighbours();
+    const kernel& W = *kernel_;
+    const scalar alphaContact = stress_->alphaMinFriction();
+
+    // grad u^s: G_ij = sum_b V_b (gradW)_i (u^s_b - u^s_a)_j over the
+    // skeleton only.  A clear-water neighbour's u^s is the settling
+    // velocity of a grain it does not hold (about 4 cm/s below u^f for
+    // 0.3 mm sand): counted, it shows a shear of |w_s|/dp at every bed
+    // surface and melts the friction of the top layer.  The truncated
+    // support is then corrected to first order, G = L^-1 G with
+    // L = sum_b V_b gradW (x_b - x_a) (the identity for a full support).
+    tensor G(Zero), L(Zero);
+    for (label k = start[a]; k < start[a + 1]; ++k)
+    {
+        const label b = nbr[k];
+        if (b < nFluid_ && alphaS_[b] < alphaContact) continue;
+
+        const vector rab = x_[a] - x_[b];
+        const vector VgradW = V_[b]*W.F(mag(rab))*rab;
+        G += VgradW*(Us_[b] - Us_[a]);
+        L -= VgradW*rab;
+    }
+
+    // The empty direction of a 2D case: identity in L, no strain in D
+    const Vector<label>& solD = mesh_.solutionD();
+    if (solD.x() < 0) L.xx() = 1;
+    if (solD.y() < 0) L.yy() = 1;
+    if (solD.z() < 0) L.zz() = 1;
+
+    // A particle with too few skeleton neighbours for the correction
+    // (det L well below its full-support value 1) keeps the plain sum
+    if (det(L) > 0.1)
+    {
+        G = inv(L) & G;
+    }
+
+    symmTensor D(symm(G));
+    const scalar meanRate = tr(D)/nDim_;
+    if (solD.x() > 0) D.xx() -= meanRate;
+    if (solD.y() > 0) D.yy() -= meanRate;
+    if (solD.z() > 0) D.zz() -= meanRate;
+
+    return sqrt(2*magSqr(D));
 }
 
 
@@ -610,6 +655,14 @@ void Foam::SPH::mixtureCloud::computeRates()
     {
         mixtureRates(a);
     }
+    countWaterTerms();
+    if (dispersion_->active())
+    {
+        countEvaluations
+        (
+            termName("turbulentDispersion", dispersion_->type()), nFluid_
+        );
+    }
 
     wallRates();
 }
@@ -697,14 +750,14 @@ Foam::wordList Foam::SPH::mixtureCloud::activeTerms() const
     wordList terms(singlePhaseCloud::activeTerms());
     if (!hasSediment()) return terms;
 
-    terms.append("drag(" + drag_->type() + ")");
+    terms.append(termName("drag", drag_->type()));
     if (stress_->active())
     {
-        terms.append("sedimentStress(" + stress_->type() + ")");
+        terms.append(termName("sedimentStress", stress_->type()));
     }
     if (dispersion_->active())
     {
-        terms.append("turbulentDispersion(" + dispersion_->type() + ")");
+        terms.append(termName("turbulentDispersion", dispersion_->type()));
     }
     return terms;
 }

@@ -32,6 +32,10 @@ Description
     - 1/alpha^s_a of the P^s and tau^s terms is replaced by the pair mean
       2/(alpha^s_a + alpha^s_b): identical in a uniform region, bounded for a
       clear-water particle next to packed sediment;
+    - the grain skeleton's strain rate (for mu^s) is taken over the
+      neighbours whose grains touch, and the walls, with a first-order
+      gradient correction: a clear-water neighbour's u^s is the settling
+      velocity of a grain it does not hold;
     - the contact stress terms (P^s, tau^s) act on the sediment of a
       particle only where alpha^s >= alphaMinFriction (grains in contact,
       where the compaction law starts); a clear-water particle next to the
@@ -236,6 +240,11 @@ private:
 
         //- Per-particle closures: V, P^s, mu^s, beta; wall sediment state
         void updateClosures();
+
+        //- Magnitude sqrt(2 D:D) of the deviatoric strain rate of the
+        //  grain skeleton at fluid particle a: from the neighbours whose
+        //  grains touch (and the walls) only, first-order corrected
+        scalar skeletonShearRate(const label a) const;
 
         //- Rates of fluid particle a with sediment
         void mixtureRates(const label a);
