@@ -552,7 +552,7 @@ TEST_CASE
 TEST_CASE
 (
     "submerged pile at the friction angle: slope creep or collapse of a pile that should stand",
-    "[stability][mixture][.][!mayfail][knownFailure]"
+    "[stability][mixture]"
 )
 {
     // Tank 0.1 x 0.048 m full of water, dp = 4 mm; a half-pile against the
@@ -560,9 +560,9 @@ TEST_CASE
     // (mus 0.4663).  At the friction angle the slope should stand: after
     // 0.1 s the sediment speed stays below 1 cm/s and the toe (largest x of
     // particles with alpha^s > 0.3) moves less than one dp.
-    // KNOWN FAILURE (hidden, [.][!mayfail]): slope stability is open work
-    // (README, issue 4); measured: toe 0.058 -> 0.0587 m, sediment speed
-    // 0.019 m/s at 0.1 s.
+    // Measured: toe 0.058 -> 0.05844 m, largest sediment speed 0.0081 m/s
+    // at 0.1 s (before the skeleton strain rate ignored clear-water
+    // neighbours: 0.0587 m and 0.019 m/s, a known failure).
     SPHtest::testCase tc("test/cases/submergedPile", "stabilityPile");
     twoPhase(tc);
     const scalar slope = std::tan(25*constant::mathematical::pi/180), base = 0.06;
