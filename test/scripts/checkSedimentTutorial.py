@@ -90,8 +90,9 @@ for tm in times:
 # The conservative form moves sediment by antisymmetric pair fluxes (exact
 # to round-off); only the clipping of alpha^s to [0, alphaMax] changes the
 # total, and the solver reports that volume. Measured on siltedDamBreak at
-# dp 0.03 m: +5.8e-4 in 0.1 s (reported as a model issue); the bound below
-# is the 0.1 % a sediment budget of a tutorial may be off.
+# dp 0.03 m in 0.1 s: +5.8e-4 before commit 666d360 (sediment shear rate
+# from the grain skeleton only), +1.0e-8 after it (clipped volume 2e-16);
+# the bound below is the 0.1 % a sediment budget of a tutorial may be off.
 check(abs(last / V0 - 1) < 1e-3, "sediment volume %.10g at the end, %.10g after seeding (rel. %.1e)"
       % (last, V0, last / V0 - 1))
 drift = max(abs(mm / masses[0] - 1) for mm in masses)
