@@ -299,15 +299,17 @@ void setWedge
 } // End anonymous namespace
 
 
-TEST_CASE("a submerged slope steeper than the friction angle fails (standing of a flatter one: goal not met)", "[mixture][physics][slope]")
+TEST_CASE("a submerged slope flatter than the friction angle stands, a steeper one fails", "[mixture][physics][slope]")
 {
     // muI with mu_s = tan(25 deg); wedges against the left wall under
     // 0.08 m of water, dp = 4 mm; the quasi-static viscosity cap
     // nuMax = 10 m2/s (implicit) bounds the creep below yield to
-    // tau/(rho^s nuMax).  The issue's goals -- the flat slope moves less
-    // than 1 dp in 2 s, the steep one comes to rest within 3 deg of the
-    // friction angle -- are checked with CHECK_NOFAIL (reported, not yet
-    // met: see README); what is asserted is that the steep slope fails.
+    // tau/(rho^s nuMax).  Asserted: the flat slope keeps its angle
+    // (within 2 deg) and moves less than 1 dp in 2 s; the steep one fails.
+    // Its runout ends in a churning suspension at the toe whose final
+    // angle depends on the summation order (OpenMP threads): the goal of
+    // coming to rest within 3 deg of the friction angle is reported with
+    // CHECK_NOFAIL (README, "Submerged slopes").
     const scalar frictionAngle = 25;
     const scalar dp = 0.004;
 
@@ -333,20 +335,20 @@ TEST_CASE("a submerged slope steeper than the friction angle fails (standing of 
     const FixedList<scalar, 3> flat = runWedge("slopeFlat", 15, 0.04);
     const FixedList<scalar, 3> steep = runWedge("slopeSteep", 40, 0.06);
 
-    INFO("15 deg wedge: angle " << flat[0] << " -> " << flat[1]
+    WARN("15 deg wedge: angle " << flat[0] << " -> " << flat[1]
         << " deg, largest column-top move " << flat[2] << " m");
-    INFO("40 deg wedge: angle " << steep[0] << " -> " << steep[1]
+    WARN("40 deg wedge: angle " << steep[0] << " -> " << steep[1]
         << " deg, largest column-top move " << steep[2] << " m");
 
     // What holds: a slope steeper than the friction angle does not stand
     CHECK(steep[0] - steep[1] > 10);
 
-    // The issue's goals, NOT met yet (README, "Submerged slopes"): the
-    // 15 deg slope holds for about 1 s, then its barely compacted surface
-    // layer creeps and it fails (14.6 -> 6.8 deg at 2 s); the 40 deg one
-    // runs out to about 4 deg instead of stopping near 25 deg
-    CHECK_NOFAIL(std::abs(flat[1] - flat[0]) < 2);
-    CHECK_NOFAIL(flat[2] < dp);
+    // A slope flatter than the friction angle stands (before the strain
+    // rate ignored clear-water neighbours: 14.6 -> 6.8 deg at 2 s)
+    CHECK(std::abs(flat[1] - flat[0]) < 2);
+    CHECK(flat[2] < dp);
+
+    // Reported, not asserted (see above)
     CHECK_NOFAIL(std::abs(steep[1] - frictionAngle) < 3);
 }
 

@@ -16,12 +16,13 @@
 //     2 % of m g H allowed for the elastic energy of the weakly
 //     compressible water);
 // and what its own failure needs.  The name of each TEST_CASE says the
-// failure it guards against.  Known failures are hidden ([.]) and tagged
-// [knownFailure] (run them with sphStabilityTests "[knownFailure]"): the
-// free-surface impact, dry-bed, outflow cases with the default
-// dummy-particle walls (a thin sheet at negative pressure passes the wall)
-// and the submerged pile at the friction angle (slope stability is open
-// work); the same scenes with DBC walls (wallBoundary dynamic) pass.  Two-phase cases use cloudType mixture with
+// failure it guards against.  The free-surface impact, dry-bed, jet and
+// outflow cases run with both wall models ([dummyWalls]: the default
+// dummy particles, which needed their contact pressure to pass).  Known
+// failures are hidden ([.]) and tagged [knownFailure] (run them with
+// sphStabilityTests "[knownFailure]"): the jet with dummy-particle walls
+// (a particle centre comes within 0.57 mm of the floor, dp/4 = 0.625 mm
+// required; DBC walls hold).  Two-phase cases use cloudType mixture with
 // sedimentConservation conservative and sedimentInitialisation lithostatic
 // (test/cases/sedimentBed) unless the case says otherwise.
 
@@ -290,11 +291,11 @@ dictionary wallEntry(const word& type)
 }
 
 // The three free-surface impact cases, with the wall model as a parameter.
-// With the default dummy-particle walls each of them loses a particle
-// through a wall (thin sheets at negative pressure next to a wall whose
-// pressure is clipped at 0): those runs are known failures, hidden ([.]),
-// run with "[knownFailure]".  With DBC walls (wallBoundary dynamic) they
-// pass.
+// With the default dummy-particle walls each of them lost a particle
+// through a wall (thin sheets at zero or negative pressure next to a wall
+// whose extrapolated pressure is clipped at 0) until the walls got their
+// contact pressure (contactDistance 0.9 dp; the jet still comes too close,
+// a known failure); DBC walls (wallBoundary dynamic) hold without one.
 
 void impactCase(const word& wall)
 {
@@ -391,7 +392,7 @@ TEST_CASE
 TEST_CASE
 (
     "dam-break impact on the far wall (dummy-particle walls): particle through the far wall as the run-up falls back",
-    "[stability][.][!mayfail][knownFailure]"
+    "[stability][dummyWalls]"
 )
 {
     // KNOWN FAILURE: at t = 0.2277 s a fluid particle (p 43 Pa, pushed by
@@ -413,7 +414,7 @@ TEST_CASE
 TEST_CASE
 (
     "dry bed ahead of a surge (dummy-particle walls): thin tip at negative pressure through the bed",
-    "[stability][.][!mayfail][knownFailure]"
+    "[stability][dummyWalls]"
 )
 {
     // KNOWN FAILURE: at t = 0.207 s a tip particle (p = -146 Pa, 1.2 m/s
@@ -435,7 +436,7 @@ TEST_CASE
 TEST_CASE
 (
     "high-velocity jet on a wall (dummy-particle walls): spreading sheet at negative pressure through the floor",
-    "[stability][.][!mayfail][knownFailure]"
+    "[stability][dummyWalls][.][!mayfail][knownFailure]"
 )
 {
     // KNOWN FAILURE: at t = 0.262 s a particle of the spreading sheet
@@ -697,7 +698,7 @@ TEST_CASE
 TEST_CASE
 (
     "particles leaving through an open side (dummy-particle walls): draining thin layer at negative pressure through the floor",
-    "[stability][.][!mayfail][knownFailure]"
+    "[stability][dummyWalls]"
 )
 {
     // KNOWN FAILURE: at t = 0.2425 s a particle of the draining layer

@@ -61,6 +61,9 @@ Foam::SPH::singlePhaseCloud::sumWaterTerms
     const bool diffuse = densityDiffusion_->active();
     const bool turbulent = nut_.size() > 0;
     const scalar eta2 = 0.01*h_*h_;
+    const scalar rContact = wallBoundary_->contactDistance()*dp_;
+    const scalar rContact2 = sqr(rContact);
+    const scalar pContact = rho0*sqr(c0);
 
     waterSums s;
     sphPair pair;
@@ -83,8 +86,19 @@ Foam::SPH::singlePhaseCloud::sumWaterTerms
         // Walls are at rest in the continuity equation
         const vector ub = bIsWall ? vector::zero : u_[b];
         s.continuity += Vb*((u_[a] - ub) & gradW);
-        (bIsWall ? s.pressureWall : s.pressureFluid) -=
-            (Vb*(p_[a] + p_[b]))*gradW;
+        if (bIsWall)
+        {
+            scalar pWall = p_[b];
+            if (pair.r2 < rContact2)
+            {
+                pWall += pContact*(1 - sqrt(pair.r2)/rContact);
+            }
+            s.pressureWall -= (Vb*(p_[a] + pWall))*gradW;
+        }
+        else
+        {
+            s.pressureFluid -= (Vb*(p_[a] + p_[b]))*gradW;
+        }
 
         if (!bIsWall || wallViscosity)
         {

@@ -24,7 +24,15 @@ Foam::SPH::wallBoundaries::dummyParticles::dummyParticles
     const dictionary& dict
 )
 :
-    wallBoundary(dict)
+    // A thin sheet at zero or negative pressure sliding along a wall
+    // feels no push from walls whose pressure is extrapolated from it,
+    // and can reach the wall line (violent impacts, jets, outflows): the
+    // contact pressure pushes it back within 0.9 dp of a wall particle,
+    // closer than a fluid particle comes in a flow at rest (dp, less the
+    // compression of the water: 0.5 % at the bottom of a tank whose sound
+    // speed is 10 sqrt(gH); with 1 dp the contact pressure disturbed
+    // such a tank)
+    wallBoundary(dict, 0.9)
 {}
 
 

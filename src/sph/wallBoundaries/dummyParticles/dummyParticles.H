@@ -12,11 +12,15 @@ Description
     density from the inverted equation of state, and, for noSlip, the
     mirrored velocity u_w = -sum_f u_f W_wf / sum_f W_wf in the viscous
     term.  freeSlip drops the wall's viscous term (the tangential stress of
-    a free-slip wall is zero).
+    a free-slip wall is zero).  A fluid particle closer than
+    contactDistance (default 0.9 dp) to a wall particle sees the wall's
+    pressure raised by the contact pressure rho0 c0^2 (1 - r/r_c): the
+    extrapolated pressure alone does not stop a thin sheet at zero or
+    negative pressure from reaching the wall line.
 
 Usage
     \verbatim
-    wallBoundary    { type dummyParticles; slip noSlip; }
+    wallBoundary    { type dummyParticles; slip noSlip; contactDistance 0.9; }
     \endverbatim
 
 SourceFiles

@@ -24,9 +24,20 @@ Foam::SPH::wallBoundary::slipTypeNames
 });
 
 
-Foam::SPH::wallBoundary::wallBoundary(const dictionary& dict)
+Foam::SPH::wallBoundary::wallBoundary
+(
+    const dictionary& dict,
+    const scalar contactDistanceDefault
+)
 :
-    slip_(slipTypeNames.getOrDefault("slip", dict, slipType::noSlip))
+    slip_(slipTypeNames.getOrDefault("slip", dict, slipType::noSlip)),
+    contactDistance_
+    (
+        getBoundedOrDefault
+        (
+            dict, "contactDistance", contactDistanceDefault, 0, 1, true, true
+        )
+    )
 {}
 
 

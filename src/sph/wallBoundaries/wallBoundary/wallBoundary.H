@@ -13,6 +13,10 @@ Usage
     In constant/sphProperties:
     \verbatim
     wallBoundary    { type dummyParticles; slip noSlip; }  // or freeSlip
+    // contactDistance 0.9;  // [dp] a fluid particle closer than this to
+                              // a wall particle is pushed back by the
+                              // contact pressure rho0 c0^2 (1 - r/r_c)
+                              // (dummyParticles: 0.9; dynamic: 0)
     wallBoundary    { type dynamic; }                      // DBC
     \endverbatim
 
@@ -57,6 +61,10 @@ protected:
         //- Tangential condition
         const slipType slip_;
 
+        //- Distance, in dp, below which a wall particle pushes a fluid
+        //  particle back with a contact pressure (0: none)
+        const scalar contactDistance_;
+
 
 public:
 
@@ -78,7 +86,13 @@ public:
 
     // Constructors
 
-        explicit wallBoundary(const dictionary& dict);
+        //- Construct from the model dictionary, with the model's default
+        //  contactDistance
+        wallBoundary
+        (
+            const dictionary& dict,
+            const scalar contactDistanceDefault = 0
+        );
 
         //- No copy construct
         wallBoundary(const wallBoundary&) = delete;
@@ -106,6 +120,12 @@ public:
         virtual bool evolvesWallDensity() const
         {
             return false;
+        }
+
+        //- Contact distance in dp (0: no contact pressure)
+        scalar contactDistance() const noexcept
+        {
+            return contactDistance_;
         }
 
         //- True if walls exert viscous stress on the fluid
