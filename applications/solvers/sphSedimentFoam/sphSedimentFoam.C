@@ -44,7 +44,6 @@ int main(int argc, char *argv[])
     (
         "Weakly compressible SPH solver for water and water-sediment flows"
     );
-    argList::noParallel();
 
     #include "setRootCase.H"
     #include "checkControlDict.H"

@@ -105,6 +105,12 @@ Foam::functionObjects::sphBalances::balances() const
     v[waterMass] =
         thickness*(mixture ? mixture->waterMass() : cloud.totalMass());
     v[sedimentVolume] = mixture ? thickness*mixture->sedimentVolume() : 0;
+
+    // Parallel: the sums over every processor's particles
+    for (scalar& value : v)
+    {
+        reduce(value, sumOp<scalar>());
+    }
     v[sedimentMass] = rhoS*v[sedimentVolume];
     v[total] = v[kineticWater] + v[kineticSediment] + v[potential];
 

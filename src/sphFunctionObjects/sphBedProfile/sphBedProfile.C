@@ -7,6 +7,7 @@
 #include "mixtureCloud.H"
 #include "sphFunctionObjectTools.H"
 #include "addToRunTimeSelectionTable.H"
+#include "PstreamCombineReduceOps.H"
 
 namespace Foam
 {
@@ -335,6 +336,16 @@ bool Foam::functionObjects::sphBedProfile::write()
         bedSediment += sediment;
         ++bedParticles;
     }
+
+    // Parallel: the profile and the sums over every processor's particles
+    Pstream::listCombineGather(h, maxEqOp<scalar>());
+    Pstream::listCombineScatter(h);
+    Pstream::listCombineGather(count, plusEqOp<label>());
+    Pstream::listCombineScatter(count);
+    reduce(bedVolume, sumOp<scalar>());
+    reduce(bedSediment, sumOp<scalar>());
+    reduce(suspendedSediment, sumOp<scalar>());
+    reduce(bedParticles, sumOp<label>());
 
     scalar crest = -GREAT, crestPosition = 0, bedArea = 0;
     forAll(h, bini)

@@ -141,6 +141,10 @@ bool Foam::functionObjects::sphFront::write()
         ++n;
     }
 
+    // Parallel: over the particles of every processor
+    reduce(front, maxOp<scalar>());
+    reduce(n, sumOp<label>());
+
     writeCurrentTime(file());
     if (n)
     {

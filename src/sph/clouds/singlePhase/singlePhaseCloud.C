@@ -110,6 +110,13 @@ void Foam::SPH::singlePhaseCloud::computeRates()
     wallRates();
 }
 
+void Foam::SPH::singlePhaseCloud::particleFields(particleFieldRefs& f)
+{
+    sphCloud::particleFields(f);
+    f.scalars.append(&nut_);
+}
+
+
 void Foam::SPH::singlePhaseCloud::collectOutputFields
 (
     particleWriter::fields& f

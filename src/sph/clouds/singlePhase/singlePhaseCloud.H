@@ -114,6 +114,9 @@ protected:
         //- All pair interactions
         virtual void computeRates();
 
+        //- Adds nut (parallel exchanges)
+        virtual void particleFields(particleFieldRefs& f);
+
         //- Add nut to the written fields when turbulence is active
         virtual void collectOutputFields(particleWriter::fields& f) const;
 

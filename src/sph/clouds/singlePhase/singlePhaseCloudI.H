@@ -16,6 +16,7 @@ void Foam::SPH::singlePhaseCloud::updateEddyViscosity(const Volume& volumeOf)
     const kernel& W = *kernel_;
     const Vector<label>& solD = mesh_.solutionD();
     scalar maxNut = 0;
+    const label nOwned = nOwnedFluid();
 
     #pragma omp parallel for schedule(static) reduction(max:maxNut)
     for (label a = 0; a < nFluid_; ++a)
@@ -36,7 +37,8 @@ void Foam::SPH::singlePhaseCloud::updateEddyViscosity(const Volume& volumeOf)
         if (solD.y() < 0) { D.xy() = 0; D.yy() = 0; D.yz() = 0; }
         if (solD.z() < 0) { D.xz() = 0; D.yz() = 0; D.zz() = 0; }
         nut_[a] = turbulence_->nut(D);
-        maxNut = max(maxNut, nut_[a]);
+        // Owned particles only (the halo's outer edge lacks neighbours)
+        if (a < nOwned) maxNut = max(maxNut, nut_[a]);
     }
     maxNut_ = maxNut;
 }

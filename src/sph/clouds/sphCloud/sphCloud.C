@@ -11,6 +11,7 @@
 #include "IFstream.H"
 #include "stopSignals.H"
 #include "timeScheduleAccess.H"
+#include "PstreamCombineReduceOps.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -125,7 +126,13 @@ Foam::SPH::sphCloud::sphCloud
     maxAcceleration0_(maxAcceleration_),
     failure_(),
     restartState_(),
-    timeRestored_(false)
+    timeRestored_(false),
+    sliceAxis_(0),
+    cuts_(),
+    nHalo_(0),
+    haloWidth_(0),
+    distributed_(false),
+    commTime_(0)
 {
     Info<< "Constructing SPH cloud " << cloudName << " (" << nDim_ << "D)" << nl;
 
@@ -154,7 +161,8 @@ Foam::SPH::sphCloud::sphCloud
 
     Info<< "    dp " << dp_ << ", h " << h_ << ", support " << kernel_->support()
         << nl
-        << "    particles: " << nFluid_ << " fluid, " << nWall() << " wall" << nl
+        << "    particles: " << nFluidGlobal() << " fluid, " << nWall() << " wall"
+        << nl
         << "    c0 " << eos_->c0() << ", rho0 " << eos_->rho0()
         << ", g " << g_ << nl
         << "    blow-up checks: densityBand " << densityBand_
@@ -217,7 +225,7 @@ void Foam::SPH::sphCloud::seedParticles()
     }
 
     const latticeSeeder::seeds fluid(seeder.fluid(indicator));
-    if (fluid.points.empty())
+    if (returnReduce(fluid.points.empty(), andOp<bool>()))
     {
         FatalIOErrorInFunction(dict_)
             << "The region of entry 'seedField' (sum of " << seedFields
@@ -253,6 +261,7 @@ void Foam::SPH::sphCloud::seedParticles()
     m_.setSize(n, rhoWater_*pow(dp_, nDim_));
     rho_.setSize(n, rhoWater_);
     id_ = identity(n);
+    makeGlobalIds();
 
     setHydrostaticDensity(fluid.ijk);
 }
@@ -296,6 +305,11 @@ void Foam::SPH::sphCloud::setHydrostaticDensity(const UList<labelVector>& ijk)
         zMin = min(zMin, z);
         zMax = max(zMax, z);
     }
+
+    // Parallel: the columns and the depth over all processors
+    combineColumnTops(columnTop);
+    reduce(zMin, minOp<scalar>());
+    reduce(zMax, maxOp<scalar>());
 
     // Sound speed from the initial water depth (MODEL.md §4)
     eos_->setC0FromDepth(magG, zMax - zMin + dp_);
@@ -377,6 +391,11 @@ void Foam::SPH::sphCloud::reorderFluid(const labelList& newToOld)
 void Foam::SPH::sphCloud::reorderStorage()
 {
     // Fluid particles in the cell order of the last neighbour search
+    if (Pstream::parRun())
+    {
+        // The last search held the halo: sort the owned particles anew
+        search_.build(x_);
+    }
     const labelList& order = search_.cellOrder();
     if (order.size() != x_.size())
     {
@@ -441,6 +460,14 @@ void Foam::SPH::sphCloud::updatePressure()
 
 void Foam::SPH::sphCloud::updateRates()
 {
+    // Parallel: the neighbours from the other slabs, for this evaluation
+    if (Pstream::parRun())
+    {
+        const scalar t0 = clock_.elapsedTime();
+        insertHalo();
+        commTime_ += clock_.elapsedTime() - t0;
+    }
+
     search_.build(x_);
 
     updatePressure();
@@ -448,14 +475,20 @@ void Foam::SPH::sphCloud::updateRates()
 
     computeRates();
 
+    const label nOwned = nOwnedFluid();
     scalar aMax2 = 0;
-    for (label i = 0; i < nFluid_; ++i)
+    for (label i = 0; i < nOwned; ++i)
     {
         aMax2 = max(aMax2, magSqr(dudt_[i]));
     }
     maxAcceleration_ = sqrt(aMax2);
 
-    interactions_ += search_.neighbourStart()[nFluid_];
+    interactions_ += search_.neighbourStart()[nOwned];
+
+    if (Pstream::parRun())
+    {
+        removeHalo();
+    }
 }
 
 
@@ -507,9 +540,22 @@ void Foam::SPH::sphCloud::advancePositions
 
 Foam::scalar Foam::SPH::sphCloud::deltaT(const scalar maxDeltaT)
 {
+    // The largest speeds and acceleration over all processors
+    List<scalar> maxima(3);
+    maxima[0] = maxSpeed();
+    maxima[1] = extraWaveSpeed();
+    maxima[2] = maxAcceleration_;
+    if (Pstream::parRun())
+    {
+        const scalar t0 = clock_.elapsedTime();
+        Pstream::listCombineGather(maxima, maxEqOp<scalar>());
+        Pstream::listCombineScatter(maxima);
+        commTime_ += clock_.elapsedTime() - t0;
+    }
+
     const scalar dtAcoustic =
-        CFL_*h_/(eos_->c0() + maxSpeed() + extraWaveSpeed());
-    const scalar dtForce = 0.25*sqrt(h_/max(maxAcceleration_, VSMALL));
+        CFL_*h_/(eos_->c0() + maxima[0] + maxima[1]);
+    const scalar dtForce = 0.25*sqrt(h_/max(maxima[2], VSMALL));
     const scalar nuMax = viscosity_->nuMax();
     const scalar dtViscous = nuMax > VSMALL ? 0.125*sqr(h_)/nuMax : GREAT;
 
@@ -561,6 +607,19 @@ void Foam::SPH::sphCloud::evolve(const scalar dt)
     ++nSteps_;
     particleSteps_ += nFluid_;
 
+    // Parallel: rebalance the slabs at the reorder steps, then move the
+    // particles that left this slab to their owner
+    if (Pstream::parRun())
+    {
+        const scalar t0 = clock_.elapsedTime();
+        if (reorderInterval_ > 0 && nSteps_ % reorderInterval_ == 0)
+        {
+            balanceSlabs();
+        }
+        migrateParticles();
+        commTime_ += clock_.elapsedTime() - t0;
+    }
+
     if (reorderInterval_ > 0 && nSteps_ % reorderInterval_ == 0)
     {
         reorderStorage();
@@ -588,12 +647,14 @@ void Foam::SPH::sphCloud::writeParticles()
 void Foam::SPH::sphCloud::report(const bool force)
 {
     const scalar wall = clock_.elapsedTime();
-    if
-    (
-        !force
-     && nSteps_ - lastReportStep_ < reportInterval_
-     && wall - lastReportWallTime_ < reportWallTime_
-    )
+    bool due =
+        force
+     || nSteps_ - lastReportStep_ >= reportInterval_
+     || wall - lastReportWallTime_ >= reportWallTime_;
+
+    // Parallel: every processor reports when one is due (the line sums)
+    reduce(due, orOp<bool>());
+    if (!due)
     {
         return;
     }
@@ -610,7 +671,7 @@ void Foam::SPH::sphCloud::report(const bool force)
         << "  step " << nSteps_
         << "  " << label(100*done) << "% done"
         << "  wall " << label(wall) << " s, ETA " << label(eta) << " s"
-        << "  particles " << nFluid_ << endl;
+        << "  particles " << nFluidGlobal() << endl;
 }
 
 
@@ -619,18 +680,38 @@ void Foam::SPH::sphCloud::summary() const
     const scalar total = clock_.elapsedTime();
     const scalar setup = max(loopStartWallTime_, 0);
     const scalar wall = max(total - setup, SMALL);
+
+    // Parallel: the sums over all processors, the slowest wall time
+    const scalar wallMax = returnReduce(wall, maxOp<scalar>());
+    const double particleSteps =
+        returnReduce(scalar(particleSteps_), sumOp<scalar>());
+    const double interactions =
+        returnReduce(scalar(interactions_), sumOp<scalar>());
+    const label nFluid = nFluidGlobal();
+    const label nRemoved = returnReduce(nRemoved_, sumOp<label>());
+    const scalar commMax = returnReduce(commTime_, maxOp<scalar>());
+
     Info<< nl << "SPH summary for cloud " << name() << nl
         << "    steps                       " << nSteps_ << nl
-        << "    fluid particles             " << nFluid_
-        << " (removed " << nRemoved_ << ")" << nl
-        << "    wall time [s]               " << wall
+        << "    fluid particles             " << nFluid
+        << " (removed " << nRemoved << ")" << nl
+        << "    wall time [s]               " << wallMax
         << "  (time loop; set-up " << setup << ")" << nl
-        << "    particle-steps per second   " << particleSteps_/wall << nl
-        << "    interactions per second     " << interactions_/wall
+        << "    particle-steps per second   " << particleSteps/wallMax << nl
+        << "    interactions per second     " << interactions/wallMax
         << "  (fluid-neighbour pairs x rate evaluations)" << nl
         << "    interactions per particle   "
-        << (particleSteps_ > 0 ? interactions_/particleSteps_/timeScheme_->nEvaluations() : 0)
-        << nl << endl;
+        << (particleSteps > 0 ? interactions/particleSteps/timeScheme_->nEvaluations() : 0)
+        << nl;
+    if (Pstream::parRun())
+    {
+        Info<< "    processors                  " << Pstream::nProcs() << nl
+            << "    communication [s]           " << commMax
+            << "  (share " << 100*commMax/wallMax
+            << " %: halo, migration and reductions, waits included;"
+            << " largest over processors)" << nl;
+    }
+    Info<< endl;
 }
 
 // * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
@@ -646,7 +727,11 @@ void Foam::SPH::solveStep
     // state (once)
     cloud.restoreTimeState(runTime);
 
-    const scalar dt = cloud.deltaT(maxDeltaT);
+    // A parallel run moves the particles to their slabs (once)
+    cloud.distribute();
+
+    // The step of every processor is the smallest
+    const scalar dt = returnReduce(cloud.deltaT(maxDeltaT), minOp<scalar>());
     if (!cloud.checkDeltaT(dt))
     {
         stopOnFailure(runTime, cloud);

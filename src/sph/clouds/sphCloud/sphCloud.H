@@ -89,6 +89,8 @@ SourceFiles
 #include "clockTime.H"
 #include "labelVector.H"
 #include "FixedList.H"
+#include "HashTable.H"
+#include "DynamicList.H"
 
 namespace Foam
 {
@@ -99,6 +101,23 @@ class sphCloud
 :
     public cloud
 {
+public:
+
+    // Public Data Types
+
+        //- Every per-particle field of a cloud, by address: the fields
+        //  that travel with a particle between processors (migration) and
+        //  are copied for the halo (sphCloudParallel.C).  A field sized to
+        //  all particles (fluid + walls) is carried; any other size
+        //  (unallocated) is skipped.
+        struct particleFieldRefs
+        {
+            DynamicList<List<scalar>*> scalars;
+            DynamicList<List<vector>*> vectors;
+            DynamicList<List<label>*> labels;
+        };
+
+
 protected:
 
     // Protected Data
@@ -223,6 +242,30 @@ protected:
             bool timeRestored_;
 
 
+        // Parallel runs (sphCloudParallel.C): particle-space slab
+        // decomposition along one axis, walls replicated on every processor
+
+            //- Axis of the slab cuts (the longest solved axis of the mesh)
+            direction sliceAxis_;
+
+            //- Slab cuts: processor p owns [cuts_[p-1], cuts_[p])
+            scalarList cuts_;
+
+            //- Halo particles inserted at [nFluid_ - nHalo_, nFluid_)
+            //  during an evaluation (0 outside updateRates)
+            label nHalo_;
+
+            //- Halo width: particles closer than this to a processor's slab
+            //  are copied to it for each evaluation
+            scalar haloWidth_;
+
+            //- True once the particles were distributed to their slabs
+            bool distributed_;
+
+            //- Wall time spent in exchanges and global reductions [s]
+            mutable scalar commTime_;
+
+
     // Protected Member Functions
 
         //- The internal field of a volScalarField of the start time
@@ -256,6 +299,47 @@ protected:
 
         //- Pair interactions: set dudt_, drhodt_ (and derived rates)
         virtual void computeRates() = 0;
+
+        //- Every per-particle field (state, rates, work fields), for the
+        //  parallel exchanges; derived clouds add theirs
+        virtual void particleFields(particleFieldRefs& f);
+
+
+        // Parallel runs (sphCloudParallel.C)
+
+            //- Fluid particles owned by this processor (nFluid_ outside an
+            //  evaluation; without the halo inside it)
+            label nOwnedFluid() const noexcept
+            {
+                return nFluid_ - nHalo_;
+            }
+
+            //- The processor whose slab holds coordinate c
+            label slabOwner(const scalar c) const;
+
+            //- New slab cuts with equal fluid particle counts
+            void balanceSlabs();
+
+            //- Send the fluid particles outside this processor's slab to
+            //  their owner, receive this slab's
+            void migrateParticles();
+
+            //- Copy the fluid particles within haloWidth_ of the other
+            //  slabs to those processors (inserted as fluid before walls)
+            void insertHalo();
+
+            //- Remove the halo particles again
+            void removeHalo();
+
+            //- Combine the column tops of every processor (seeding):
+            //  the largest value of each key
+            static void combineColumnTops
+            (
+                HashTable<scalar, labelVector, Hash<labelVector>>& tops
+            );
+
+            //- Make the particle ids of a parallel seeding global
+            void makeGlobalIds();
 
 
         // Robustness (sphCloudChecks.C)
@@ -482,6 +566,14 @@ public:
 
             //- Throughput summary at the end of a run
             void summary() const;
+
+            //- Parallel run: distribute the particles to their slabs
+            //  (once, before the first step; the derived cloud's set-up
+            //  used the mesh cells of its processor)
+            void distribute();
+
+            //- Total fluid particles over all processors
+            label nFluidGlobal() const;
 
 
         // Robustness and restart (sphCloudChecks.C, sphCloudIO.C)

@@ -56,7 +56,8 @@ void Foam::SPH::sphCloud::classifyBoundary()
 
     for (const polyPatch& pp : mesh_.boundaryMesh())
     {
-        if (isA<emptyPolyPatch>(pp) || isA<wedgePolyPatch>(pp))
+        // Processor patches (parallel) are inside the domain
+        if (isA<emptyPolyPatch>(pp) || isA<wedgePolyPatch>(pp) || pp.coupled())
         {
             continue;
         }
@@ -73,6 +74,14 @@ void Foam::SPH::sphCloud::classifyBoundary()
             }
         }
     }
+
+    // Parallel: the sides of the whole mesh
+    for (label s = 0; s < 6; ++s)
+    {
+        reduce(hasWall[s], orOp<bool>());
+        reduce(hasOpen[s], orOp<bool>());
+    }
+    reduce(closedMesh_, andOp<bool>());
 
     const Vector<label>& solD = mesh_.solutionD();
     for (direction d = 0; d < vector::nComponents; ++d)
@@ -128,8 +137,14 @@ bool Foam::SPH::sphCloud::checkState()
     const char* check = bad < nFluid_ ? particleFault(bad) : nullptr;
 
     // At write times, in a mesh closed by walls: inside a cell (findCell
-    // uses the mesh's octree; serial, as the tree is built on first use)
-    if (!check && closedMesh_ && mesh_.time().writeTime())
+    // uses the mesh's octree; serial, as the tree is built on first use).
+    // Not in a parallel run: a processor's particles (its slab) are not in
+    // its mesh cells
+    if
+    (
+        !check && closedMesh_ && mesh_.time().writeTime()
+     && !Pstream::parRun()
+    )
     {
         for (label i = 0; i < nFluid_; ++i)
         {
@@ -142,9 +157,19 @@ bool Foam::SPH::sphCloud::checkState()
         }
     }
 
-    if (!check)
+    // Parallel: a failure on any processor stops all of them
+    const bool anyFailed = returnReduce(check != nullptr, orOp<bool>());
+    if (!anyFailed)
     {
         return true;
+    }
+    if (!check)
+    {
+        restoreOldState();
+        failure_ =
+            "Blow-up detected in SPH cloud " + name()
+          + " on another processor (its log has the diagnosis)\n";
+        return false;
     }
 
     const Time& runTime = mesh_.time();

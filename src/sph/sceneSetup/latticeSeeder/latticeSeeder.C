@@ -101,6 +101,11 @@ Foam::SPH::latticeSeeder::seeds Foam::SPH::latticeSeeder::walls
     const label nLayers
 ) const
 {
+    if (Pstream::parRun())
+    {
+        return wallsParallel(nLayers);
+    }
+
     seeds result;
 
     const meshSearch search(mesh_);

@@ -81,6 +81,11 @@ private:
         //- Position of lattice point ijk
         point latticePoint(const labelVector& ijk) const;
 
+        //- walls() of a decomposed mesh (latticeSeederParallel.C): the
+        //  same points as the serial seeding of the whole mesh, in the
+        //  same (lattice) order, on every processor
+        seeds wallsParallel(const label nLayers) const;
+
 
 public:
 

@@ -228,6 +228,7 @@ void Foam::SPH::mixtureCloud::compactUnderOwnWeight()
         auto iter = bedTop.find(key);
         if (iter.found()) *iter = max(*iter, z); else bedTop.insert(key, z);
     }
+    combineColumnTops(bedTop);  // parallel: the columns of all processors
 
     // alpha at which the compaction pressure carries the submerged weight
     // of the sediment above, P^s(alpha) = alpha (rho^s - rho^f) g depth,

@@ -249,6 +249,8 @@ protected:
     // Protected Member Functions
 
         virtual void computeRates();
+        //- Adds the sediment fields (mixtureCloudParallel.C)
+        virtual void particleFields(particleFieldRefs& f);
         virtual void reorderFluid(const labelList& newToOld);
         virtual void compactFluid(const boolList& keep);
         virtual void collectOutputFields(particleWriter::fields& f) const;
