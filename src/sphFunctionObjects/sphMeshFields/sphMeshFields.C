@@ -134,6 +134,130 @@ void Foam::functionObjects::sphMeshFields::checkCellSize
 }
 
 
+Foam::scalar Foam::functionObjects::sphMeshFields::kernelWeights
+(
+    const SPH::kernel& W,
+    const point& x,
+    const scalar hp,
+    DynamicList<label>& cells,
+    DynamicList<scalar>& weights
+)
+{
+    cells.clear();
+    weights.clear();
+
+    if (!centreTree_.valid())
+    {
+        treeBoundBox bb(mesh_.bounds());
+        bb.inflate(1e-4);
+        centreTree_.reset
+        (
+            new indexedOctree<treeDataPoint>
+            (
+                treeDataPoint(mesh_.cellCentres()),
+                bb, 8, 10, 3.0
+            )
+        );
+    }
+
+    // Distances in the solved directions only: in a 2D mesh the cell
+    // centres lie on the mid-plane, the particle may not
+    const Vector<label>& solD = mesh_.solutionD();
+    point centre(x);
+    for (direction d = 0; d < vector::nComponents; ++d)
+    {
+        if (solD[d] < 0) centre[d] = mesh_.bounds().centre()[d];
+    }
+
+    const scalar radius = W.qMax()*hp;
+
+    // The particle and its mirror images across the sides of the
+    // mesh's bounding box within the support: the part of the kernel
+    // beyond a side is folded back inside, so that particles filling a
+    // box fill its cells uniformly up to the walls
+    const boundBox& bb = mesh_.bounds();
+    DynamicList<point> images(8);
+    images.append(centre);
+    for (direction d = 0; d < vector::nComponents; ++d)
+    {
+        if (solD[d] < 0) continue;
+        const label nImages = images.size();
+        for (const scalar side : {bb.min()[d], bb.max()[d]})
+        {
+            if (mag(centre[d] - side) >= radius) continue;
+            for (label k = 0; k < nImages; ++k)
+            {
+                point image(images[k]);
+                image[d] = 2*side - image[d];
+                images.append(image);
+            }
+        }
+    }
+
+    // Every cell an image reaches is within the support of the
+    // particle itself (an image is farther from the inside)
+    const labelList near(centreTree_->findSphere(centre, sqr(radius)));
+    const vectorField& C = mesh_.cellCentres();
+    const scalarField& V = mesh_.V();
+
+    scalar sum = 0;
+    for (const label celli : near)
+    {
+        point c(C[celli]);
+        for (direction d = 0; d < vector::nComponents; ++d)
+        {
+            if (solD[d] < 0) c[d] = centre[d];
+        }
+        scalar w = 0;
+        for (const point& image : images)
+        {
+            w += W.w(mag(c - image)/hp);
+        }
+        w *= V[celli];
+        if (w > 0)
+        {
+            cells.append(celli);
+            weights.append(w);
+            sum += w;
+        }
+    }
+    return sum;
+}
+
+
+Foam::functionObjects::sphMeshFields::cellSums::cellSums(const label nCells)
+:
+    sedVol(nCells, 0),
+    watVol(nCells, 0),
+    totVol(nCells, 0),
+    count(nCells, 0),
+    pSum(nCells, 0),
+    sedMom(nCells, Zero),
+    watMom(nCells, Zero)
+{}
+
+
+void Foam::functionObjects::sphMeshFields::cellSums::add
+(
+    const label celli,
+    const scalar w,
+    const scalar dV,
+    const scalar a,
+    const vector& u,
+    const vector& us,
+    const scalar p
+)
+{
+    sedVol[celli] += w*a*dV;
+    watVol[celli] += w*(1 - a)*dV;
+    totVol[celli] += w*dV;
+    count[celli] += w;
+    watMom[celli] += (w*(1 - a)*dV)*u;
+    pSum[celli] += w*dV*p;
+    sedMom[celli] += (w*a*dV)*us;
+}
+
+
 void Foam::functionObjects::sphMeshFields::particleWeights
 (
     const SPH::sphCloud& cloud,
@@ -155,82 +279,7 @@ void Foam::functionObjects::sphMeshFields::particleWeights
 
     if (projection_ == projectionType::kernel)
     {
-        if (!centreTree_.valid())
-        {
-            treeBoundBox bb(mesh_.bounds());
-            bb.inflate(1e-4);
-            centreTree_.reset
-            (
-                new indexedOctree<treeDataPoint>
-                (
-                    treeDataPoint(mesh_.cellCentres()),
-                    bb, 8, 10, 3.0
-                )
-            );
-        }
-
-        // Distances in the solved directions only: in a 2D mesh the cell
-        // centres lie on the mid-plane, the particle may not
-        const Vector<label>& solD = mesh_.solutionD();
-        point centre(x);
-        for (direction d = 0; d < vector::nComponents; ++d)
-        {
-            if (solD[d] < 0) centre[d] = mesh_.bounds().centre()[d];
-        }
-
-        const SPH::kernel& W = cloud.kern();
-        const scalar radius = W.qMax()*hp;
-
-        // The particle and its mirror images across the sides of the
-        // mesh's bounding box within the support: the part of the kernel
-        // beyond a side is folded back inside, so that particles filling a
-        // box fill its cells uniformly up to the walls
-        const boundBox& bb = mesh_.bounds();
-        DynamicList<point> images(8);
-        images.append(centre);
-        for (direction d = 0; d < vector::nComponents; ++d)
-        {
-            if (solD[d] < 0) continue;
-            const label nImages = images.size();
-            for (const scalar side : {bb.min()[d], bb.max()[d]})
-            {
-                if (mag(centre[d] - side) >= radius) continue;
-                for (label k = 0; k < nImages; ++k)
-                {
-                    point image(images[k]);
-                    image[d] = 2*side - image[d];
-                    images.append(image);
-                }
-            }
-        }
-
-        // Every cell an image reaches is within the support of the
-        // particle itself (an image is farther from the inside)
-        const labelList near(centreTree_->findSphere(centre, sqr(radius)));
-        const vectorField& C = mesh_.cellCentres();
-        const scalarField& V = mesh_.V();
-
-        scalar sum = 0;
-        for (const label celli : near)
-        {
-            point c(C[celli]);
-            for (direction d = 0; d < vector::nComponents; ++d)
-            {
-                if (solD[d] < 0) c[d] = centre[d];
-            }
-            scalar w = 0;
-            for (const point& image : images)
-            {
-                w += W.w(mag(c - image)/hp);
-            }
-            w *= V[celli];
-            if (w > 0)
-            {
-                cells.append(celli);
-                weights.append(w);
-                sum += w;
-            }
-        }
+        const scalar sum = kernelWeights(cloud.kern(), x, hp, cells, weights);
         if (sum > 0)
         {
             for (scalar& w : weights)
@@ -340,47 +389,46 @@ bool Foam::functionObjects::sphMeshFields::write()
       : max(cloud.h(), cellSize(cloud, thickness));
 
     // Weighted sums over the particles given to each cell
-    scalarField sedVol(nCells, 0);
-    scalarField watVol(nCells, 0);
-    scalarField totVol(nCells, 0);
-    scalarField count(nCells, 0);
-    vectorField sedMom(nCells, Zero);
-    vectorField watMom(nCells, Zero);
-    scalarField pSum(nCells, 0);
-
-    DynamicList<label> cells;
-    DynamicList<scalar> weights;
-    label nOutside = 0;
-    scalar particleSediment = 0, particleWater = 0;
-    for (label i = 0; i < cloud.nFluid(); ++i)
+    cellSums sums(nCells);
+    if (Pstream::parRun())
     {
-        const scalar dV = cloud.particleVolume(i)*thickness;
-        const scalar a = withSediment ? mixture->alphaS()[i] : 0;
-        particleSediment += a*dV;
-        particleWater += (1 - a)*dV;
+        parallelSums(cloud, thickness, hp, sums);
+    }
+    else
+    {
+        DynamicList<label> cells;
+        DynamicList<scalar> weights;
+        for (label i = 0; i < cloud.nFluid(); ++i)
+        {
+            const scalar dV = cloud.particleVolume(i)*thickness;
+            const scalar a = withSediment ? mixture->alphaS()[i] : 0;
+            sums.particleSediment += a*dV;
+            sums.particleWater += (1 - a)*dV;
 
-        particleWeights(cloud, i, hp, cells, weights);
-        if (cells.empty())
-        {
-            ++nOutside;
-            continue;
-        }
-        forAll(cells, k)
-        {
-            const label celli = cells[k];
-            const scalar w = weights[k];
-            sedVol[celli] += w*a*dV;
-            watVol[celli] += w*(1 - a)*dV;
-            totVol[celli] += w*dV;
-            count[celli] += w;
-            watMom[celli] += (w*(1 - a)*dV)*cloud.u()[i];
-            pSum[celli] += w*dV*cloud.p()[i];
-            if (withSediment)
+            particleWeights(cloud, i, hp, cells, weights);
+            if (cells.empty())
             {
-                sedMom[celli] += (w*a*dV)*mixture->Us()[i];
+                ++sums.nOutside;
+                continue;
+            }
+            const vector us(withSediment ? mixture->Us()[i] : Zero);
+            forAll(cells, k)
+            {
+                sums.add
+                (
+                    cells[k], weights[k], dV, a, cloud.u()[i], us,
+                    cloud.p()[i]
+                );
             }
         }
     }
+    const scalarField& sedVol = sums.sedVol;
+    const scalarField& watVol = sums.watVol;
+    const scalarField& totVol = sums.totVol;
+    const scalarField& count = sums.count;
+    const vectorField& sedMom = sums.sedMom;
+    const vectorField& watMom = sums.watMom;
+    const scalarField& pSum = sums.pSum;
 
     volScalarField& alphaW = meshField<scalar>("alpha." + waterName, dimless);
     volVectorField& UW = meshField<vector>("U." + waterName, dimVelocity);
@@ -413,6 +461,24 @@ bool Foam::functionObjects::sphMeshFields::write()
         n[celli] = count[celli];
         if (count[celli] > 0) ++nOccupied;
     }
+
+    // Parallel: the totals over every processor's cells and particles
+    label nOutside = sums.nOutside;
+    scalar particleSediment = sums.particleSediment;
+    scalar particleWater = sums.particleWater;
+    for
+    (
+        scalar* v
+      : {
+            &particleSediment, &particleWater, &fieldSediment, &fieldWater,
+            &clippedSediment, &clippedWater
+        }
+    )
+    {
+        reduce(*v, sumOp<scalar>());
+    }
+    reduce(nOutside, sumOp<label>());
+    reduce(nOccupied, sumOp<label>());
 
     wordList written;
     if (withSediment)
@@ -458,7 +524,7 @@ bool Foam::functionObjects::sphMeshFields::write()
         Log << ' ' << fieldName;
     }
     Log << nl
-        << "    particles " << cloud.nFluid() << " (outside every cell "
+        << "    particles " << cloud.nFluidGlobal() << " (outside every cell "
         << nOutside << "), cells with particles " << nOccupied << nl;
     if (withSediment)
     {

@@ -111,6 +111,7 @@ namespace Foam
 namespace SPH
 {
     class sphCloud;
+    class kernel;
 }
 
 namespace functionObjects
@@ -168,6 +169,51 @@ private:
             const scalar hp,
             DynamicList<label>& cells,
             DynamicList<scalar>& weights
+        );
+
+        //- The unnormalised kernel weights W V_c of the cells of this
+        //  mesh within the support of a particle at x; returns their sum
+        scalar kernelWeights
+        (
+            const SPH::kernel& W,
+            const point& x,
+            const scalar hp,
+            DynamicList<label>& cells,
+            DynamicList<scalar>& weights
+        );
+
+        //- Weighted sums of the particles given to each cell
+        struct cellSums
+        {
+            scalarField sedVol, watVol, totVol, count, pSum;
+            vectorField sedMom, watMom;
+            label nOutside = 0;
+            scalar particleSediment = 0, particleWater = 0;
+
+            explicit cellSums(const label nCells);
+
+            //- Add a particle's share w of volume dV (sediment fraction a)
+            void add
+            (
+                const label celli,
+                const scalar w,
+                const scalar dV,
+                const scalar a,
+                const vector& u,
+                const vector& us,
+                const scalar p
+            );
+        };
+
+        //- The sums of a parallel run (sphMeshFieldsParallel.C): every
+        //  processor's particles near this processor's cells, with the
+        //  kernel weights normalised over the cells of all processors
+        void parallelSums
+        (
+            const SPH::sphCloud& cloud,
+            const scalar thickness,
+            const scalar hp,
+            cellSums& sums
         );
 
         //- The volField of this name in the mesh registry, created (zero,
