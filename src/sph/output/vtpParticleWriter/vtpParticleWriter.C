@@ -94,13 +94,22 @@ Foam::SPH::vtpParticleWriter::vtpParticleWriter
     time_(mesh.time()),
     dir_(mesh.time().path()/"VTK"),
     name_(cloudName),
-    series_()
+    series_(),
+    parallelSeries_()
 {
     // Continue an existing series (restarted run)
     const fileName seriesFile(dir_/name_ + ".vtp.series");
     if (isFile(seriesFile))
     {
         series_.load(seriesFile, true);
+    }
+    const fileName parallelSeriesFile
+    (
+        time_.globalPath()/"VTK"/name_ + ".pvtp.series"
+    );
+    if (Pstream::parRun() && Pstream::master() && isFile(parallelSeriesFile))
+    {
+        parallelSeries_.load(parallelSeriesFile, true);
     }
 }
 
@@ -123,6 +132,13 @@ void Foam::SPH::vtpParticleWriter::writeWalls(const UList<point>& points)
     if (time_.timeIndex() == 0 || !isFile(file))
     {
         writeFile(file, time_.value(), points, fields());
+
+        // Parallel: the walls of the whole run (every processor has all)
+        if (Pstream::parRun() && Pstream::master())
+        {
+            mkDir(time_.globalPath()/"VTK");
+            Foam::cp(file, time_.globalPath()/"VTK"/"walls.vtp");
+        }
     }
 }
 
@@ -208,6 +224,11 @@ Foam::fileName Foam::SPH::vtpParticleWriter::write
     // seriesWriter appends ".series" to the name it is given
     series_.write(dir_/name_ + ".tmp.vtp");
     Foam::mv(dir_/name_ + ".tmp.vtp.series", dir_/name_ + ".vtp.series");
+
+    if (Pstream::parRun())
+    {
+        writeParallelIndex(t, timeIndex, pointData);
+    }
 
     return file;
 }

@@ -52,6 +52,23 @@ class vtpParticleWriter
         //- Time series
         vtk::seriesWriter series_;
 
+        //- Parallel run, master: the series of the whole run,
+        //  <case>/VTK/<cloud>.pvtp.series (vtpParticleWriterParallel.C)
+        vtk::seriesWriter parallelSeries_;
+
+
+    // Private Member Functions
+
+        //- Parallel run, master: write <case>/VTK/<cloud>_<timeIndex>.pvtp,
+        //  the processors' files of this time as the pieces of one
+        //  dataset, and add it to the whole run's series
+        void writeParallelIndex
+        (
+            const scalar t,
+            const label timeIndex,
+            const fields& pointData
+        );
+
 
 public:
 
