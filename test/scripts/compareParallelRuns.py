@@ -23,7 +23,14 @@ by O(dp) and the balances by O(1/N) (one particle in N, here >= 1e-4):
 - balance columns: |difference| <= 1e-6 of the column's largest magnitude;
 - conserved amounts (waterMass, sedimentVolume, sedimentMass) and the total
   particle mass: relative difference <= 1e-12;
-- mesh fields: |difference| <= 1e-6 of the field's largest magnitude.
+- mesh fields: |difference| <= 1e-6 of the field's largest magnitude;
+- the exact restart states of the last write (x, U in double precision):
+  each serial particle has its parallel counterpart (nearest position, one
+  to one) within 1e-8 dp, velocities within 1e-8 of the largest speed.
+  Measured: 1e-11 dp and 2e-12 (dam break), 0 (collapse).  With a halo of
+  one support + dp instead of two supports + dp (wall pressure and eddy or
+  sediment viscosity of a neighbour are sums over its own neighbours) the
+  dam break differs by 3e-4 dp, 7e-5 in U: caught.
 """
 import glob
 import json
@@ -32,8 +39,12 @@ import os
 import re
 import sys
 
+import numpy as np
 import vtk
 from vtk.util.numpy_support import vtk_to_numpy
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import sphState  # noqa: E402
 
 failures = []
 
@@ -144,6 +155,39 @@ def compare_particles(serial, parallel):
     check(n_v == n_s, f"reconstructed view {os.path.relpath(pvtp, parallel)}: {n_v} particles")
 
 
+def fluid_state(case, time):
+    s = sphState.state(case, time)
+    n = int(s["nFluid"])
+    return (sphState.field(case, time, "x")[:n], sphState.field(case, time, "U")[:n],
+            sphState.field(case, time, "mass")[:n])
+
+
+def fluid_states(case, time):
+    """The fluid particles' state of a serial case, or of all processors"""
+    procs = sorted(glob.glob(os.path.join(case, "processor*")))
+    parts = [fluid_state(p, time) for p in procs] if procs else [fluid_state(case, time)]
+    return (np.vstack([p[0] for p in parts]), np.vstack([p[1] for p in parts]),
+            np.concatenate([p[2] for p in parts]))
+
+
+def compare_states(serial, parallel, time, dp):
+    xs, us, ms = fluid_states(serial, time)
+    xp, up, mp = fluid_states(parallel, time)
+    check(len(xp) == len(xs), f"state {time}: {len(xp)} fluid particles = {len(xs)} serial")
+    if len(xp) != len(xs):
+        return
+    d2 = ((xs[:, None, :] - xp[None, :, :])**2).sum(-1)
+    match = d2.argmin(1)
+    check(len(set(match.tolist())) == len(xs), f"state {time}: nearest counterparts one to one")
+    dx = float(np.sqrt(d2[np.arange(len(xs)), match]).max())
+    du = float(np.abs(us - up[match]).max())
+    umax = float(np.abs(us).max())
+    check(dx <= 1e-8 * dp, f"state {time}: max |x difference| {dx:.3g} m = {dx / dp:.3g} dp <= 1e-8 dp")
+    check(du <= 1e-8 * umax, f"state {time}: max |U difference| {du:.3g} <= 1e-8 of {umax:.3g}")
+    dm = abs(float(mp.sum()) - float(ms.sum())) / float(ms.sum())
+    check(dm <= 1e-12, f"state {time}: total mass relative difference {dm:.3g} <= 1e-12")
+
+
 def read_internal_field(path):
     text = open(path).read()
     m = re.search(r"internalField\s+nonuniform\s+List<(\w+)>\s*(\d+)\s*\((.*?)\)\s*;",
@@ -200,12 +244,17 @@ def main():
         if kind:
             compare_series(serial, parallel, name, dp, "0", start_p, kind)
 
-    if not restart:
+    if restart:
+        times = [d for d in os.listdir(os.path.join(parallel, "processor0"))
+                 if re.fullmatch(r"[0-9.e-]+", d)]
+        compare_states(serial, parallel, max(times, key=float), dp)
+    else:
         compare_particles(serial, parallel)
         times = [d for d in os.listdir(parallel) if re.fullmatch(r"[0-9.e-]+", d)]
         last = max(times, key=float)
         if last != "0":
             compare_mesh_fields(serial, parallel, last)
+            compare_states(serial, parallel, last, dp)
 
     print(f"{len(failures)} check(s) failed")
     sys.exit(1 if failures else 0)
