@@ -132,6 +132,7 @@ Foam::SPH::sphCloud::sphCloud
     nHalo_(0),
     haloWidth_(0),
     distributed_(false),
+    nMigrated_(0),
     commTime_(0)
 {
     Info<< "Constructing SPH cloud " << cloudName << " (" << nDim_ << "D)" << nl;
@@ -706,6 +707,9 @@ void Foam::SPH::sphCloud::summary() const
     if (Pstream::parRun())
     {
         Info<< "    processors                  " << Pstream::nProcs() << nl
+            << "    migrated particles          "
+            << returnReduce(nMigrated_, sumOp<label>())
+            << " (moved to another processor's slab)" << nl
             << "    communication [s]           " << commMax
             << "  (share " << 100*commMax/wallMax
             << " %: halo, migration and reductions, waits included;"
@@ -755,7 +759,9 @@ void Foam::SPH::solveStep
     }
 
     // SIGINT/SIGTERM (stopSignals): write this time and end the run
-    const int signum = stopSignals::caught();
+    // (parallel: caught by any processor, so that all stop together)
+    label signum = stopSignals::caught();
+    reduce(signum, maxOp<label>());
 
     if (runTime.writeTime() || signum)
     {

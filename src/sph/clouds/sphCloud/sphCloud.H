@@ -262,6 +262,9 @@ protected:
             //- True once the particles were distributed to their slabs
             bool distributed_;
 
+            //- Fluid particles this processor sent to another one
+            label nMigrated_;
+
             //- Wall time spent in exchanges and global reductions [s]
             mutable scalar commTime_;
 

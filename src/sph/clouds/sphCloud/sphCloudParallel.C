@@ -333,6 +333,7 @@ void Foam::SPH::sphCloud::migrateParticles()
             sendTo[proci].append(i);
             keep[i] = false;
             --nKept;
+            ++nMigrated_;
         }
     }
 

@@ -9,6 +9,7 @@
 #include "ensightPTraits.H"
 #include "Time.H"
 #include "addToRunTimeSelectionTable.H"
+#include "ListListOps.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -25,6 +26,46 @@ namespace SPH
     );
 }
 }
+
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+using namespace Foam;
+
+//- The first n values of every processor, in processor order, on the
+//  master (parallel EnSight output is written by the master)
+template<class Type>
+List<Type> gathered(const UList<Type>& values, const label n)
+{
+    List<List<Type>> all(Pstream::nProcs());
+    all[Pstream::myProcNo()] = SubList<Type>(values, n);
+    Pstream::gatherList(all);
+    return ListListOps::combine<List<Type>>(all, accessOp<List<Type>>());
+}
+
+
+template<class Type>
+void gatherTable
+(
+    const HashTable<const UList<Type>*>& table,
+    const label n,
+    PtrList<List<Type>>& storage,
+    HashTable<const UList<Type>*>& result
+)
+{
+    const wordList names(table.sortedToc());
+    storage.setSize(names.size());
+    forAll(names, k)
+    {
+        storage.set(k, new List<Type>(gathered(*table[names[k]], n)));
+        result.insert(names[k], &storage[k]);
+    }
+}
+
+} // End anonymous namespace
 
 
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
@@ -82,7 +123,8 @@ Foam::SPH::ensightParticleWriter::ensightParticleWriter
     particleWriter(),
     mesh_(mesh),
     cloudName_(cloudName),
-    case_(mesh.time().path()/"EnSight", cloudName, IOstream::BINARY),
+    // Parallel: one case in the case root, written by the master
+    case_(mesh.time().globalPath()/"EnSight", cloudName, IOstream::BINARY),
     geometryWritten_(false)
 {}
 
@@ -90,6 +132,30 @@ Foam::SPH::ensightParticleWriter::ensightParticleWriter
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 Foam::fileName Foam::SPH::ensightParticleWriter::write
+(
+    const UList<point>& points,
+    const fields& pointData
+)
+{
+    // Parallel: every processor's particles, gathered on the master
+    if (Pstream::parRun())
+    {
+        const label nLocal = points.size();
+        const List<point> allPoints(gathered(points, nLocal));
+        PtrList<List<scalar>> s;
+        PtrList<List<vector>> v;
+        PtrList<List<label>> l;
+        fields all;
+        gatherTable(pointData.scalars, nLocal, s, all.scalars);
+        gatherTable(pointData.vectors, nLocal, v, all.vectors);
+        gatherTable(pointData.labels, nLocal, l, all.labels);
+        return writeCase(allPoints, all);
+    }
+    return writeCase(points, pointData);
+}
+
+
+Foam::fileName Foam::SPH::ensightParticleWriter::writeCase
 (
     const UList<point>& points,
     const fields& pointData
@@ -111,7 +177,8 @@ Foam::fileName Foam::SPH::ensightParticleWriter::write
     }
 
     // Particle coordinates, as foamToEnsight writes a cloud in binary:
-    // the ids 1..n, then the coordinates
+    // the ids 1..n, then the coordinates (parallel: the master)
+    if (Pstream::master())
     {
         autoPtr<ensightFile> os = case_.newCloud(cloudName_);
         os().beginParticleCoordinates(n);
@@ -127,9 +194,12 @@ Foam::fileName Foam::SPH::ensightParticleWriter::write
         }
     }
 
-    writeFields(pointData.scalars, n);
-    writeFields(pointData.vectors, n);
-    writeFields(pointData.labels, n);
+    if (Pstream::master())
+    {
+        writeFields(pointData.scalars, n);
+        writeFields(pointData.vectors, n);
+        writeFields(pointData.labels, n);
+    }
 
     case_.write();
 

@@ -107,6 +107,14 @@ public:
             const UList<point>& points,
             const fields& pointData
         );
+
+        //- Write the given particles as the next time of the case (the
+        //  master's files in a parallel run)
+        fileName writeCase
+        (
+            const UList<point>& points,
+            const fields& pointData
+        );
 };
 
 
