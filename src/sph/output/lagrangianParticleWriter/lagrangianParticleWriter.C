@@ -158,6 +158,26 @@ Foam::fileName Foam::SPH::lagrangianParticleWriter::write
     const fields& pointData
 )
 {
+    if (Pstream::parRun())
+    {
+        List<point> x;
+        PtrList<List<scalar>> s;
+        PtrList<List<vector>> v;
+        PtrList<List<label>> l;
+        fields local;
+        toMeshProcessors(points, pointData, x, s, v, l, local);
+        return writeLocal(x, local);
+    }
+    return writeLocal(points, pointData);
+}
+
+
+Foam::fileName Foam::SPH::lagrangianParticleWriter::writeLocal
+(
+    const UList<point>& points,
+    const fields& pointData
+)
+{
     const Time& runTime = mesh_.time();
     const label n = points.size();
 

@@ -36,6 +36,7 @@ Usage
 
 SourceFiles
     lagrangianParticleWriter.C
+    lagrangianParticleWriterParallel.C
 
 \*---------------------------------------------------------------------------*/
 
@@ -71,6 +72,28 @@ class lagrangianParticleWriter
             const HashTable<const UList<Type>*>& table,
             const label n,
             const labelUList& kept
+        ) const;
+
+        //- Write the given particles (those in this mesh's cells)
+        fileName writeLocal
+        (
+            const UList<point>& points,
+            const fields& pointData
+        );
+
+        //- Parallel: send every particle with its fields to the processor
+        //  one of whose cells holds it (lagrangianParticleWriterParallel.C),
+        //  so that each processorN/<time>/lagrangian holds the particles of
+        //  its cells and reconstructPar reassembles the cloud
+        void toMeshProcessors
+        (
+            const UList<point>& points,
+            const fields& pointData,
+            List<point>& x,
+            PtrList<List<scalar>>& scalars,
+            PtrList<List<vector>>& vectors,
+            PtrList<List<label>>& labels,
+            fields& result
         ) const;
 
 
