@@ -155,6 +155,41 @@ def compare_particles(serial, parallel):
     check(n_v == n_s, f"reconstructed view {os.path.relpath(pvtp, parallel)}: {n_v} particles")
 
 
+def lagrangian_count(case, time):
+    path = os.path.join(case, time, "lagrangian", "sphCloud", "positions")
+    if not os.path.isfile(path):
+        return None
+    text = open(path, "rb").read()
+    m = re.search(rb"\n(\d+)\s*\(", text[text.index(b"// * * *"):])
+    return int(m.group(1))
+
+
+def ensight_count(case):
+    path = os.path.join(case, "EnSight", "sphCloud.case")
+    if not os.path.isfile(path):
+        return None
+    reader = vtk.vtkGenericEnSightReader()
+    reader.SetCaseFileName(path)
+    reader.UpdateInformation()
+    times = reader.GetTimeSets().GetItem(0)
+    reader.SetTimeValue(times.GetValue(times.GetNumberOfTuples() - 1))
+    reader.Update()
+    out = reader.GetOutput()
+    return max(out.GetBlock(b).GetNumberOfPoints() for b in range(out.GetNumberOfBlocks())
+               if out.GetBlock(b) and out.GetBlock(b).IsA("vtkPolyData"))
+
+
+def compare_other_formats(serial, parallel, time):
+    n_s = lagrangian_count(serial, time)
+    if n_s is not None:
+        n_p = lagrangian_count(parallel, time)
+        check(n_p == n_s, f"lagrangian {time} (reconstructPar): {n_p} particles = {n_s} serial")
+    n_s = ensight_count(serial)
+    if n_s is not None:
+        n_p = ensight_count(parallel)
+        check(n_p == n_s, f"EnSight (one case, master): {n_p} particles at the last time = {n_s} serial")
+
+
 def fluid_state(case, time):
     s = sphState.state(case, time)
     n = int(s["nFluid"])
@@ -255,6 +290,7 @@ def main():
         if last != "0":
             compare_mesh_fields(serial, parallel, last)
             compare_states(serial, parallel, last, dp)
+            compare_other_formats(serial, parallel, last)
 
     print(f"{len(failures)} check(s) failed")
     sys.exit(1 if failures else 0)
