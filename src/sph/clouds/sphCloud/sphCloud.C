@@ -633,12 +633,14 @@ void Foam::SPH::sphCloud::writeParticles()
     // One field table for every format
     particleWriter::fields f;
     collectOutputFields(f);
+    const label nGlobal = nFluidGlobal();
 
     for (particleWriter& writer : writers_)
     {
         const fileName file = writer.write(SubList<point>(x_, nFluid_), f);
         Info<< "    wrote " << file.relative(mesh_.time().path()).c_str()
-            << " (" << nFluid_ << " particles)" << nl;
+            << " (" << nGlobal << " particles"
+            << (Pstream::parRun() ? " on all processors" : "") << ")" << nl;
 
         writer.writeWalls(SubList<point>(x_, nWall(), nFluid_));
     }

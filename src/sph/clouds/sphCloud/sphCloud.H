@@ -62,11 +62,21 @@ Usage
     temporary folder renamed into place); a start time holding it is
     continued from it instead of seeding.
 
+    Parallel runs (sphCloudParallel.C; decomposePar, mpirun ...
+    sphSedimentFoam -parallel): particle-space slabs along one axis,
+    rebalanced by particle count every reorderInterval steps; a halo of
+    2 supports + dp copied to the neighbouring slabs for each evaluation
+    and removed after it; migration after each step; walls replicated;
+    global reductions of the step, the checks and the reports.  Every
+    per-particle field is listed by particleFields (derived clouds add
+    theirs) and travels with its particle.
+
 SourceFiles
     sphCloud.C
     sphCloudNew.C
     sphCloudChecks.C
     sphCloudIO.C
+    sphCloudParallel.C
     sphCloudTemplates.C
 
 \*---------------------------------------------------------------------------*/
