@@ -269,6 +269,17 @@ protected:
             //  are copied to it for each evaluation
             scalar haloWidth_;
 
+            //- During an evaluation only the walls within haloWidth_ + dp
+            //  of this slab take part (the others cannot reach an owned
+            //  particle's rates): their indices among the walls, the
+            //  indices of the others and the others' values, put back
+            //  after the evaluation
+            labelList nearWalls_;
+            labelList farWalls_;
+            List<List<scalar>> farScalars_;
+            List<List<vector>> farVectors_;
+            List<List<label>> farLabels_;
+
             //- True once the particles were distributed to their slabs
             bool distributed_;
 

@@ -18,9 +18,10 @@ Description
     arbitrary processor patches; slabs give both from one coordinate.)
 
     Wall particles are replicated: every processor holds all of them, in the
-    same (lattice) order, and computes their wall state from its fluid and
-    halo particles.  The wall state matters only within one kernel support
-    of the owned fluid, where it is exact.
+    same (lattice) order.  An evaluation uses only the walls within
+    haloWidth_ + dp of the slab (set aside and put back around it, like the
+    halo): those are all the walls an owned particle's rates can depend on,
+    and their wall state, from the owned and halo fluid, is exact.
 
     Halo: before each evaluation, every owned fluid particle closer than
     haloWidth_ = 2 support + dp to another processor's slab is copied to it,
@@ -167,6 +168,68 @@ void compactFields
     for (List<Type>* f : fields)
     {
         if (carried(f, n)) Foam::SPH::compactFirst(*f, keep);
+    }
+}
+
+
+//- Keep the fluid and the near walls in every carried field; the far
+//  walls' values go to stash
+template<class Type>
+void setAsideWalls
+(
+    const DynamicList<List<Type>*>& fields,
+    const label nFluid,
+    const label n,
+    const labelList& near,
+    const labelList& far,
+    List<List<Type>>& stash
+)
+{
+    stash.setSize(fields.size());
+    forAll(fields, k)
+    {
+        List<Type>& f = *fields[k];
+        if (!carried(&f, n))
+        {
+            stash[k].clear();
+            continue;
+        }
+        stash[k] = UIndirectList<Type>(SubList<Type>(f, n - nFluid, nFluid), far);
+        List<Type> result(nFluid + near.size());
+        for (label i = 0; i < nFluid; ++i) result[i] = f[i];
+        forAll(near, j) result[nFluid + j] = f[nFluid + near[j]];
+        f.transfer(result);
+    }
+}
+
+
+//- Put the far walls back, in their places among the walls
+template<class Type>
+void restoreWalls
+(
+    const DynamicList<List<Type>*>& fields,
+    const label nFluid,
+    const labelList& near,
+    const labelList& far,
+    const List<List<Type>>& stash
+)
+{
+    const label n = nFluid + near.size();
+    forAll(fields, k)
+    {
+        List<Type>& f = *fields[k];
+        if (!carried(&f, n)) continue;
+
+        // A field allocated during the evaluation: zero at the far walls
+        const bool stashed = k < stash.size() && stash[k].size() == far.size();
+        List<Type> result(n + far.size());
+        for (label i = 0; i < nFluid; ++i) result[i] = f[i];
+        forAll(near, j) result[nFluid + near[j]] = f[nFluid + j];
+        forAll(far, j)
+        {
+            result[nFluid + far[j]] = stashed ? stash[k][j] : pTraits<Type>::zero;
+        }
+        f.transfer(result);
     }
 }
 
@@ -357,6 +420,30 @@ void Foam::SPH::sphCloud::insertHalo()
 {
     const label myProc = Pstream::myProcNo();
     const label nProcs = Pstream::nProcs();
+
+    particleFieldRefs refs;
+    particleFields(refs);
+
+    // The walls that can reach an owned particle's rates
+    {
+        const scalar lo = myProc > 0 ? cuts_[myProc - 1] : -GREAT;
+        const scalar hi = myProc < nProcs - 1 ? cuts_[myProc] : GREAT;
+        const label nW = nWall();
+        DynamicList<label> near(nW), far(nW);
+        for (label w = 0; w < nW; ++w)
+        {
+            const scalar c = x_[nFluid_ + w][sliceAxis_];
+            (intervalDistance(c, lo, hi) < haloWidth_ + dp_ ? near : far)
+                .append(w);
+        }
+        nearWalls_.transfer(near);
+        farWalls_.transfer(far);
+
+        const label n = x_.size();
+        setAsideWalls(refs.scalars, nFluid_, n, nearWalls_, farWalls_, farScalars_);
+        setAsideWalls(refs.vectors, nFluid_, n, nearWalls_, farWalls_, farVectors_);
+        setAsideWalls(refs.labels, nFluid_, n, nearWalls_, farWalls_, farLabels_);
+    }
     const label n = x_.size();
 
     List<DynamicList<label>> sendTo(nProcs);
@@ -374,9 +461,6 @@ void Foam::SPH::sphCloud::insertHalo()
             }
         }
     }
-
-    particleFieldRefs refs;
-    particleFields(refs);
 
     const receivedValues received(exchangeParticles(refs, sendTo, n));
     insertReceived(refs, received, nFluid_, n);
@@ -397,6 +481,10 @@ void Foam::SPH::sphCloud::removeHalo()
     eraseFields(refs.labels, start, nHalo_, n);
     nFluid_ = start;
     nHalo_ = 0;
+
+    restoreWalls(refs.scalars, nFluid_, nearWalls_, farWalls_, farScalars_);
+    restoreWalls(refs.vectors, nFluid_, nearWalls_, farWalls_, farVectors_);
+    restoreWalls(refs.labels, nFluid_, nearWalls_, farWalls_, farLabels_);
 }
 
 
@@ -468,6 +556,7 @@ void Foam::SPH::sphCloud::distribute()
     Info<< "    parallel: " << Pstream::nProcs() << " slabs along "
         << vector::componentNames[sliceAxis_] << ", cuts " << cuts_
         << ", halo width " << haloWidth_ << ", walls on every processor"
+        << " (an evaluation uses those within halo width + dp)"
         << nl << endl;
 }
 
