@@ -113,6 +113,7 @@ Foam::SPH::sphCloud::sphCloud
     lastReportWallTime_(0),
     particleSteps_(0),
     interactions_(0),
+    allPairs_(0),
     clock_(),
     startSimTime_(mesh.time().value()),
     loopStartWallTime_(-1),
@@ -485,6 +486,7 @@ void Foam::SPH::sphCloud::updateRates()
     maxAcceleration_ = sqrt(aMax2);
 
     interactions_ += search_.neighbourStart()[nOwned];
+    allPairs_ += search_.neighbourStart()[x_.size()];
 
     if (Pstream::parRun())
     {
@@ -693,6 +695,7 @@ void Foam::SPH::sphCloud::summary() const
     const label nFluid = nFluidGlobal();
     const label nRemoved = returnReduce(nRemoved_, sumOp<label>());
     const scalar commMax = returnReduce(commTime_, maxOp<scalar>());
+    const scalar pairsMax = returnReduce(scalar(allPairs_), maxOp<scalar>());
 
     Info<< nl << "SPH summary for cloud " << name() << nl
         << "    steps                       " << nSteps_ << nl
@@ -705,7 +708,10 @@ void Foam::SPH::sphCloud::summary() const
         << "  (fluid-neighbour pairs x rate evaluations)" << nl
         << "    interactions per particle   "
         << (particleSteps > 0 ? interactions/particleSteps/timeScheme_->nEvaluations() : 0)
-        << nl;
+        << nl
+        << "    pairs evaluated             " << pairsMax
+        << "  (all particles' neighbour pairs, walls and halo included;"
+        << " parallel: the largest processor)" << nl;
     if (Pstream::parRun())
     {
         Info<< "    processors                  " << Pstream::nProcs() << nl

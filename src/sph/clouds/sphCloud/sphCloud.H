@@ -218,6 +218,10 @@ protected:
             scalar lastReportWallTime_;
             double particleSteps_;
             double interactions_;
+
+            //- Neighbour pairs of all particles in the evaluations (fluid,
+            //  halo and walls): the work of the pair loops
+            double allPairs_;
             clockTime clock_;
             scalar startSimTime_;
 
