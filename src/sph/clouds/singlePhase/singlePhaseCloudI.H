@@ -40,6 +40,7 @@ void Foam::SPH::singlePhaseCloud::updateEddyViscosity(const Volume& volumeOf)
         // Owned particles only (the halo's outer edge lacks neighbours)
         if (a < nOwned) maxNut = max(maxNut, nut_[a]);
     }
+    countEvaluations(termName("turbulence", turbulence_->type()), nFluid_);
     maxNut_ = maxNut;
 }
 

@@ -723,6 +723,16 @@ void Foam::SPH::sphCloud::summary() const
             << " %: halo, migration and reductions, waits included;"
             << " largest over processors)" << nl;
     }
+    Info<< "    term evaluations            (particle evaluations"
+        << (Pstream::parRun() ? ", all processors, halo included" : "")
+        << ")" << nl;
+    for (const word& term : termEvaluations_.sortedToc())
+    {
+        // Parallel: every processor has the same terms
+        const scalar n =
+            returnReduce(scalar(termEvaluations_[term]), sumOp<scalar>());
+        Info<< "        " << term << ' ' << n << nl;
+    }
     Info<< endl;
 }
 
