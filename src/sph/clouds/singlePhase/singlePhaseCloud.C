@@ -112,6 +112,13 @@ void Foam::SPH::singlePhaseCloud::computeRates()
 }
 
 
+void Foam::SPH::singlePhaseCloud::particleFields(particleFieldRefs& f)
+{
+    sphCloud::particleFields(f);
+    f.scalars.append(&nut_);
+}
+
+
 void Foam::SPH::singlePhaseCloud::countWaterTerms()
 {
     countEvaluations("pressure", nFluid_);
@@ -124,6 +131,7 @@ void Foam::SPH::singlePhaseCloud::countWaterTerms()
         );
     }
 }
+
 
 void Foam::SPH::singlePhaseCloud::collectOutputFields
 (
