@@ -29,12 +29,13 @@ for r in rows:
     if r["scene"] not in scenes:
         scenes.append(r["scene"])
 label = lambda r: "base (%s)" % ("cubicSpline, symplectic, Fourtakas, dummy walls"
-                                 + (", implicit drag" if r["scene"] == "settling" else "")) \
+                                 + (", implicit drag" if r["scene"] in ("settling", "collapse") else "")) \
     if r["choice"] == "base" else "%s %s" % (r["choice"], r["value"])
 errName = {"damBreak": "mean |Z - Z_MM|/Z_MM (front, T <= 2.5)",
            "hydrostatic": "mean |p - rho g h|/(rho g H) at t = 0.3 s",
-           "settling": "|w - w_model|/w_model (alpha = 0.1)"}
-resName = {"damBreak": "a/dp", "hydrostatic": "H/dp", "settling": "L/dp"}
+           "settling": "|w - w_model|/w_model (alpha = 0.1)",
+           "collapse": "mean |h - h_finest|/H (deposit at 0.5 s)"}
+resName = {"damBreak": "a/dp", "hydrostatic": "H/dp", "settling": "L/dp", "collapse": "H/dp"}
 
 
 def failure(r):
@@ -93,6 +94,10 @@ with open(os.path.join(here, "table.md"), "w") as f:
         sr = [r for r in rows if r["scene"] == s]
         basen = {r["n"]: r for r in ok if r["scene"] == s and r["choice"] == "base"}
         for r in sr:
+            if r["note"] == "reference run":
+                f.write("| %s | %s | %s | %s | %.1f | (reference) | | |\n" % (
+                    label(r), r["resolution"], r["particles"], r["steps"], float(r["wall_s"])))
+                continue
             if r not in ok:
                 f.write("| %s | %s | | | | failed: %s | | |\n" % (label(r), r["resolution"], failure(r)))
                 continue

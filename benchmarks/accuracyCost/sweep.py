@@ -25,7 +25,7 @@ here = os.path.dirname(os.path.abspath(__file__))
 top = os.path.abspath(os.path.join(here, "..", ".."))
 ap = argparse.ArgumentParser()
 ap.add_argument("-quick", action="store_true", help="2 coarse resolutions per choice (a few minutes)")
-ap.add_argument("-scenes", default="damBreak,hydrostatic,settling")
+ap.add_argument("-scenes", default="damBreak,hydrostatic,settling,collapse")
 ap.add_argument("-full", action="store_true", help="run the other choices at 3 resolutions, not 2")
 ap.add_argument("-fine", action="store_true", help="add a fifth, finer resolution for the base settings")
 ap.add_argument("-rerun", action="store_true", help="run again the runs already done (default: reuse their logs)")
@@ -44,7 +44,14 @@ scenes = {
                         res=[5, 10, 20, 40], dp=lambda n: 0.1 / n, resName="H/dp"),
     "settling": dict(src="test/cases/settlingColumn", endTime=0.05, writeInterval=0.025,
                      res=[5, 10, 20, 40], dp=lambda n: 0.02 / n, resName="L/dp"),
+    # No analytic solution: the deposit profile at 0.5 s against the finest
+    # base run (which therefore runs first and has no error of its own)
+    "collapse": dict(src="tutorials/sediment/submergedCollapse", endTime=0.5, writeInterval=0.1,
+                     res=[4, 8, 16, 32], dp=lambda n: 0.08 / n, resName="H/dp"),
 }
+# Scenes whose error is measured against their own finest base run
+selfReferenced = {"collapse"}
+collapseHeight = 0.08   # the column height of the collapse tutorial [m]
 base = {"kernel": "cubicSpline", "timeScheme": "symplectic",
         "densityDiffusion": "Fourtakas", "wallBoundary": "dummyParticles",
         "dragIntegration": "implicit"}
@@ -59,7 +66,9 @@ sceneChoices = {
     "damBreak": ["kernel", "timeScheme", "densityDiffusion", "wallBoundary"],
     "hydrostatic": ["kernel", "timeScheme", "densityDiffusion", "wallBoundary"],
     "settling": ["dragIntegration", "timeScheme"],
+    "collapse": ["dragIntegration", "timeScheme", "wallBoundary"],
 }
+sedimentScenes = {"settling", "collapse"}
 dictValue = {
     ("densityDiffusion", "Fourtakas"): "{ type Fourtakas; delta 0.1; }",
     ("densityDiffusion", "none"): "none",
@@ -109,11 +118,52 @@ def errorOf(scene, case, dp, reused):
         rows = list(csv.DictReader(open(os.path.join(case, "results.csv"))))
         last = rows[-1]
         return float(last["mean_p_error_over_rhogH"]), float(last["max_speed_over_sqrt_gH"]), ""
+    if scene == "collapse":
+        return collapseError(case, reused)
     if scene == "settling":
         if not reused:
             sh("sphSettlingCheck -case . -alpha 0.1 > results.txt", case, "log.check")
         wS, wM, err, am = map(float, open(os.path.join(case, "results.txt")).read().split()[:4])
         return abs(err), abs(am - 0.1) / 0.1, "slip %.5f model %.5f" % (wS, wM)
+
+
+def profileAt(case, time):
+    """Column centres and deposit surface h(x) at the written time
+    nearest to time, from the case's bedProfiles.dat (sphSedimentMeasure)"""
+    rows = [list(map(float, l.split())) for l in open(os.path.join(case, "bedProfiles.dat"))
+            if l.strip() and not l.startswith("#")]
+    x = rows[0][1:]         # (the first entry is the time column's nan)
+    row = min(rows[1:], key=lambda r: abs(r[0] - time))
+    return x, row[1:]
+
+
+def collapseError(case, reused):
+    """Mean |h - h_ref| over the flume / column height at 0.5 s, h_ref the
+    finest base run's deposit profile (linear interpolation); secondary:
+    the largest difference"""
+    if not reused:
+        sh("sphSedimentMeasure -bedThreshold 0.3", case, "log.measure")
+        shutil.copy(os.path.join(case, "postProcessing", "sphSedimentMeasure", "bedProfiles.dat"),
+                    os.path.join(case, "bedProfiles.dat"))
+    s = scenes["collapse"]
+    ref = os.path.join(runRoot, "collapse_kernel_cubicSpline_%d" % max(s["res"]))
+    if os.path.abspath(ref) == os.path.abspath(case):
+        return float("nan"), float("nan"), "reference run"
+    xr, hr = profileAt(ref, s["endTime"])
+    x, h = profileAt(case, s["endTime"])
+    d = [abs(hi - interp(xi, xr, hr)) / collapseHeight for xi, hi in zip(x, h)]
+    return sum(d) / len(d), max(d), "h(x) at t = %g s vs H/dp = %d" % (s["endTime"], max(s["res"]))
+
+
+def interp(x, xs, ys):
+    """Linear interpolation in the increasing xs (constant beyond the ends)"""
+    if x <= xs[0]:
+        return ys[0]
+    for i in range(1, len(xs)):
+        if x <= xs[i]:
+            w = (x - xs[i - 1]) / (xs[i] - xs[i - 1])
+            return ys[i - 1] + w * (ys[i] - ys[i - 1])
+    return ys[-1]
 
 
 def loadOf(case, reused):
@@ -144,8 +194,9 @@ def runOne(scene, choice, value, n):
     foamSet(case, "dp", "%.10g" % dp)
     for key in ("kernel", "timeScheme", "densityDiffusion", "wallBoundary"):
         foamSet(case, key, dictValue.get((key, settings[key]), settings[key]))
-    if scene == "settling":
+    if scene in sedimentScenes:
         foamSet(case, "dragIntegration", settings["dragIntegration"])
+    if scene == "settling":
         foamSet(case, "drag", "WenYu")
     foamSet(case, "endTime", str(s["endTime"]), "system/controlDict")
     foamSet(case, "writeInterval", str(s["writeInterval"]), "system/controlDict")
@@ -176,7 +227,7 @@ def finish(scene, case, dp, settings, status, total, reused=False):
     row = dict(scene=scene, dp=dp,
                kernel=settings["kernel"], timeScheme=settings["timeScheme"],
                densityDiffusion=settings["densityDiffusion"], wallBoundary=settings["wallBoundary"],
-               dragIntegration=settings["dragIntegration"] if scene == "settling" else "",
+               dragIntegration=settings["dragIntegration"] if scene in sedimentScenes else "",
                status=status, total_wall_s="%.3f" % total, load=loadOf(case, reused))
     sm = summary(os.path.join(case, "log.sphSedimentFoam"))
     if status != 0 or sm is None:
@@ -187,7 +238,8 @@ def finish(scene, case, dp, settings, status, total, reused=False):
         row.update(error="%.6g" % e, error2="%.6g" % e2, note=note)
     if not args.keep and not reused:
         for sub in os.listdir(case):
-            if sub not in ("results.csv", "results.txt", "constant", "system") and not sub.startswith("log."):
+            if sub not in ("results.csv", "results.txt", "bedProfiles.dat", "constant", "system") \
+                    and not sub.startswith("log."):
                 p = os.path.join(case, sub)
                 shutil.rmtree(p) if os.path.isdir(p) else None
     return row
@@ -209,6 +261,8 @@ with open(out, "w") as f:
         baseRes = res[:3] if args.quick else res + ([2 * res[-1]] if args.fine else [])
         varRes = res[:2] if args.quick else (res[1:] if args.full else res[1:3])
         plan = [("base", "base", n) for n in baseRes]
+        if scene in selfReferenced:
+            plan.reverse()      # the finest (the reference) first
         for choice in sceneChoices[scene]:
             plan += [(choice, v, n) for v in variants[choice] for n in varRes]
         for choice, value, n in plan:
