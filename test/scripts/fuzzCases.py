@@ -70,7 +70,9 @@ for i in range(n):
     else:
         action = "set"
         rc, current = foamDict(target, "-entry", entry, "-value")
-        value = random.choice(values)
+        # A huge endTime is a valid long run, not bad input: it would only
+        # time out (the harness's own limit), so it is not drawn for it
+        value = random.choice([v for v in values if not (key == "endTime" and v == "1e30")])
         if rc == 0 and current.strip() and current.strip()[0].isalpha() and random.random() < 0.5:
             value = current.strip() + "X"     # misspelt model name
         foamDict(target, "-entry", entry, "-set", value)
