@@ -43,6 +43,7 @@ Description
 \*---------------------------------------------------------------------------*/
 
 #include "sphCloud.H"
+#include "sphPstreamLists.H"
 #include "PstreamBuffers.H"
 #include "PstreamCombineReduceOps.H"
 #include "globalIndex.H"
@@ -84,24 +85,6 @@ void packFields
         {
             os << List<Type>();
         }
-    }
-}
-
-
-//- Read one list per field and append it to that field's received values
-template<class Type>
-void unpackFields
-(
-    Istream& is,
-    const DynamicList<List<Type>*>& fields,
-    List<DynamicList<Type>>& received
-)
-{
-    received.setSize(fields.size());
-    forAll(fields, k)
-    {
-        List<Type> values(is);
-        received[k].append(values);
     }
 }
 
@@ -290,9 +273,9 @@ static receivedValues exchangeParticles
         if (proci == Pstream::myProcNo()) continue;
         UIPstream is(proci, pBufs);
         const label nRecv = readLabel(is);
-        unpackFields(is, refs.scalars, result.scalars);
-        unpackFields(is, refs.vectors, result.vectors);
-        unpackFields(is, refs.labels, result.labels);
+        appendReceivedLists(is, refs.scalars.size(), result.scalars);
+        appendReceivedLists(is, refs.vectors.size(), result.vectors);
+        appendReceivedLists(is, refs.labels.size(), result.labels);
         result.n += nRecv;
     }
     return result;

@@ -14,6 +14,7 @@ Description
 \*---------------------------------------------------------------------------*/
 
 #include "lagrangianParticleWriter.H"
+#include "sphPstreamLists.H"
 #include "PstreamBuffers.H"
 #include "UIndirectList.H"
 
@@ -35,23 +36,6 @@ void send
     for (const word& name : table.sortedToc())
     {
         os << List<Type>(UIndirectList<Type>(*table[name], idx));
-    }
-}
-
-
-template<class Type>
-void receive
-(
-    Istream& is,
-    const HashTable<const UList<Type>*>& table,
-    List<DynamicList<Type>>& values
-)
-{
-    values.setSize(table.size());
-    forAll(values, k)
-    {
-        List<Type> v(is);
-        values[k].append(v);
     }
 }
 
@@ -176,9 +160,9 @@ void Foam::SPH::lagrangianParticleWriter::toMeshProcessors
         UIPstream is(proci, pBufs);
         const List<point> p(is);
         allX.append(p);
-        receive(is, pointData.scalars, s);
-        receive(is, pointData.vectors, v);
-        receive(is, pointData.labels, l);
+        appendReceivedLists(is, pointData.scalars.size(), s);
+        appendReceivedLists(is, pointData.vectors.size(), v);
+        appendReceivedLists(is, pointData.labels.size(), l);
     }
     x.transfer(allX);
     store(pointData.scalars, s, scalars, result.scalars);
