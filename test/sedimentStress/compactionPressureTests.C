@@ -200,3 +200,72 @@ TEST_CASE("pressure modulus of each model is the slope of its own pressure", "[s
         }
     }
 }
+
+
+TEST_CASE("compaction law: maxStressWaveSpeed continues it linearly", "[sedimentStress][compaction]")
+{
+    const phases ph;
+    const scalar c = 10;                    // [m/s]
+    dictionary coeffs;
+    coeffs.add("maxStressWaveSpeed", c);
+    const autoPtr<SPH::sedimentStressModel> limited = ph.model("muI", coeffs);
+    const autoPtr<SPH::sedimentStressModel> plain = ph.model("muI");
+    const compactionLaw law{0.5, 0.05, 2, 5, 0.01};
+    const scalar modulus = rhoS*c*c;
+
+    // alpha* is where the law's own slope reaches rho^s c^2 (bisection of
+    // the formula written out here)
+    scalar lo = 0.5, hi = alphaMax - 0.01;
+    for (int i = 0; i < 200; ++i)
+    {
+        const scalar mid = 0.5*(lo + hi);
+        (law.dPdAlpha(mid) < modulus ? lo : hi) = mid;
+    }
+    const scalar alphaStar = 0.5*(lo + hi);
+    INFO("alpha* = " << alphaStar);
+    CHECK(limited->alphaStiff() == Approx(alphaStar).epsilon(1e-10));
+    CHECK(plain->alphaStiff() > 1);
+
+    // Below alpha*: the law itself (a bed at rest is unchanged)
+    for (const scalar alpha : {0.4, 0.52, 0.55, alphaStar - 1e-6})
+    {
+        INFO("alpha = " << alpha);
+        CHECK(limited->compactionPressure(alpha) == Approx(law.P(alpha)).epsilon(1e-12));
+        CHECK(limited->compactionModulus(alpha) == Approx(law.dPdAlpha(alpha)).epsilon(1e-12));
+    }
+
+    // Above: the tangent line at alpha*, softer than the law
+    for (const scalar alpha : {alphaStar + 1e-6, 0.58, 0.6, 0.65})
+    {
+        INFO("alpha = " << alpha);
+        const scalar line = law.P(alphaStar) + modulus*(alpha - alphaStar);
+        CHECK(limited->compactionPressure(alpha) == Approx(line).epsilon(1e-8));
+        CHECK(limited->compactionModulus(alpha) == Approx(modulus).epsilon(1e-12));
+        CHECK(limited->compactionPressure(alpha) < plain->compactionPressure(alpha));
+    }
+
+    // The stress wave speed never exceeds c
+    for (scalar alpha = 0.5; alpha <= 0.7; alpha += 0.001)
+    {
+        CHECK(std::sqrt(limited->pressureModulus(alpha)/rhoS) <= c*(1 + 1e-12));
+    }
+
+    // Continuous at alpha*
+    CHECK
+    (
+        limited->compactionPressure(alphaStar + 1e-9)
+     == Approx(limited->compactionPressure(alphaStar - 1e-9)).epsilon(1e-6)
+    );
+}
+
+
+TEST_CASE("compaction law: maxStressWaveSpeed must be positive", "[sedimentStress][compaction]")
+{
+    const phases ph;
+    dictionary coeffs;
+    coeffs.add("maxStressWaveSpeed", -1);
+    const std::string message = ioErrorOf([&]{ ph.model("muI", coeffs); });
+    REQUIRE_FALSE(message.empty());
+    CHECK(message.find("'maxStressWaveSpeed'") != std::string::npos);
+    CHECK(message.find("sphProperties") != std::string::npos);
+}

@@ -126,8 +126,13 @@ Foam::SPH::sedimentStressModel::sedimentStressModel
             dict, "alphaDeltaMin", 0.01, 0, sediment.alphaMax(), false, false
         )
     ),
+    alphaStiff_(GREAT),
+    modulusStiff_(0),
+    pressureStiff_(0),
     nuMax_(getPositiveOrDefault(dict, "nuMax", 1))
-{}
+{
+    setStiffnessLimit();
+}
 
 
 // * * * * * * * * * * * * * * * * Selectors * * * * * * * * * * * * * * * * //
@@ -160,7 +165,69 @@ Foam::SPH::sedimentStressModel::New
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
+void Foam::SPH::sedimentStressModel::setStiffnessLimit()
+{
+    if (!dict_.found("maxStressWaveSpeed"))
+    {
+        return;
+    }
+    const scalar c = getPositive(dict_, "maxStressWaveSpeed");
+    const scalar modulus = sediment_.rho()*sqr(c);
+
+    // The law's modulus rises monotonically from 0 at alphaMinFriction to
+    // its largest value where the denominator is held (alphaMax -
+    // alphaDeltaMin); no limit where it never reaches rho^s c^2
+    scalar lo = alphaMinFriction_;
+    scalar hi = sediment_.alphaMax() - alphaDeltaMin_;
+    if (hi <= lo || JohnsonJacksonModulus(hi) <= modulus)
+    {
+        Info<< "    maxStressWaveSpeed " << c
+            << ": never reached below alphaMax - alphaDeltaMin (no limit)"
+            << nl;
+        return;
+    }
+    for (label iter = 0; iter < 100; ++iter)
+    {
+        const scalar mid = 0.5*(lo + hi);
+        (JohnsonJacksonModulus(mid) < modulus ? lo : hi) = mid;
+    }
+    alphaStiff_ = 0.5*(lo + hi);
+    modulusStiff_ = modulus;
+    pressureStiff_ = JohnsonJacksonPressure(alphaStiff_);
+
+    Info<< "    maxStressWaveSpeed " << c << ": compaction law linear above"
+        << " alpha " << alphaStiff_ << " (P^s " << pressureStiff_
+        << " Pa, slope " << modulusStiff_ << " Pa)" << nl;
+}
+
+
 Foam::scalar Foam::SPH::sedimentStressModel::compactionPressure
+(
+    const scalar alphaS
+) const
+{
+    if (alphaS > alphaStiff_)
+    {
+        return pressureStiff_ + modulusStiff_*(alphaS - alphaStiff_);
+    }
+    return JohnsonJacksonPressure(alphaS);
+}
+
+
+Foam::scalar Foam::SPH::sedimentStressModel::compactionModulus
+(
+    const scalar alphaS
+) const
+{
+    if (alphaS > alphaStiff_)
+    {
+        return modulusStiff_;
+    }
+    return JohnsonJacksonModulus(alphaS);
+}
+
+
+Foam::scalar Foam::SPH::sedimentStressModel::JohnsonJacksonPressure
 (
     const scalar alphaS
 ) const
@@ -172,7 +239,7 @@ Foam::scalar Foam::SPH::sedimentStressModel::compactionPressure
 }
 
 
-Foam::scalar Foam::SPH::sedimentStressModel::compactionModulus
+Foam::scalar Foam::SPH::sedimentStressModel::JohnsonJacksonModulus
 (
     const scalar alphaS
 ) const

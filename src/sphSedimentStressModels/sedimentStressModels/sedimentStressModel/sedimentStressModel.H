@@ -18,6 +18,21 @@ Description
     capped at alphaDeltaMin below alphaMax (twoPhaseEulerFoam's
     alphaDeltaMin) so that P^s stays finite.
 
+    Optional stiffness limit (maxStressWaveSpeed c*, not in
+    twoPhaseEulerFoam): the law's modulus dP^s/dalpha^s grows without bound
+    towards alphaMax, and with it the stress wave speed
+    sqrt(dP^s/dalpha^s / rho^s) that bounds the explicit step (about 100 m/s
+    at alpha^s = 0.58 for the default coefficients, ten times the usual
+    weakly compressible sound speed of the water).  With c* given, the law
+    is continued linearly above the fraction alpha* where its modulus
+    reaches rho^s c*^2:
+        P^s = P^s(alpha*) + rho^s c*^2 (alpha^s - alpha*),  alpha^s > alpha*
+    (P^s and its slope continuous), so the skeleton is never stiffer than a
+    wave speed c*, as the water is never stiffer than c0.  A bed at rest
+    below alpha* is unchanged; a transient compression above it is softer
+    than the law (alpha^s overshoots by dP/(rho^s c*^2)).  Without the
+    keyword the law is used as it stands.
+
     The effective viscosity of rate-dependent rheologies diverges as the
     shear rate goes to zero; it is capped at nuMax*rho^s (a documented,
     dictionary-set regularisation), which also bounds the viscous time step.
@@ -39,6 +54,7 @@ Usage
         p               5;
         alphaDeltaMin   0.01;
         nuMax           1;          // [m2/s] cap of mu^s/rho^s
+        maxStressWaveSpeed 10;      // [m/s] optional stiffness limit
         // model coefficients, e.g. muI:
         mus             0.466;      // tan(25 deg)
         mu2             0.73;
@@ -84,11 +100,24 @@ protected:
         const scalar p_;
         const scalar alphaDeltaMin_;
 
+        //- Stiffness limit: the law is linear above alphaStiff_ with
+        //  slope modulusStiff_ = rho^s c*^2 (alphaStiff_ = GREAT: none)
+        scalar alphaStiff_;
+        scalar modulusStiff_;
+        scalar pressureStiff_;
+
         //- Cap of the effective kinematic viscosity mu^s/rho^s
         const scalar nuMax_;
 
 
     // Protected Member Functions
+
+        //- The compaction law as twoPhaseEulerFoam gives it (no limit)
+        scalar JohnsonJacksonPressure(const scalar alphaS) const;
+        scalar JohnsonJacksonModulus(const scalar alphaS) const;
+
+        //- Set alphaStiff_ (and the continuation) from maxStressWaveSpeed
+        void setStiffnessLimit();
 
         //- mu^s capped at nuMax*rho^s
         scalar capViscosity(const scalar mu) const;
@@ -210,6 +239,13 @@ public:
             const scalar Ps,
             const scalar magD
         ) const = 0;
+
+        //- Fraction above which the compaction law is continued linearly
+        //  (GREAT: no stiffness limit)
+        scalar alphaStiff() const noexcept
+        {
+            return alphaStiff_;
+        }
 
         //- Fraction below which the compaction pressure is zero
         scalar alphaMinFriction() const noexcept
