@@ -120,3 +120,47 @@ TEST_CASE("dam break front follows Martin & Moyce", "[physics][damBreak]")
     INFO("front speed dZ/dT: SPH " << speedSPH << ", Martin & Moyce " << speedMM);
     CHECK(std::abs(speedSPH - speedMM) < 0.10*speedMM);
 }
+
+
+TEST_CASE("between steps the neighbour list matches the particle storage", "[neighbourSearch][damBreak]")
+{
+    // The storage is reordered every reorderInterval steps (cell order);
+    // function objects read the neighbour list between steps (sphFront's
+    // minNeighbours).  Each listed pair must be a pair of the current
+    // storage: within the search radius, up to the motion of one step.
+    const scalar a = 0.05715;
+    SPHtest::testCase tc("tutorials/water/damBreak", "damBreakNeighbours");
+    tc.sphProperties().set("dp", a/10);
+    tc.sphProperties().set("reorderInterval", 10);
+
+    autoPtr<SPH::sphCloud> cloudPtr = tc.makeCloud();
+    SPH::sphCloud& cloud = cloudPtr.ref();
+
+    label steps = 0, stalePairs = 0;
+    scalar worst = 0;
+    tc.run
+    (
+        cloud,
+        0.05,
+        [&](const SPH::sphCloud& c)
+        {
+            ++steps;
+            const labelList& start = c.search().neighbourStart();
+            const labelList& nbr = c.search().neighbours();
+            REQUIRE(start.size() >= c.nFluid() + 1);
+            const scalar radius = c.search().radius();
+            for (label i = 0; i < c.nFluid(); ++i)
+            {
+                for (label k = start[i]; k < start[i + 1]; ++k)
+                {
+                    const scalar r = mag(c.x()[i] - c.x()[nbr[k]]);
+                    worst = max(worst, r/radius);
+                    if (r > 1.1*radius) ++stalePairs;
+                }
+            }
+        }
+    );
+    INFO(steps << " steps, largest listed pair distance " << worst << " radii");
+    CHECK(steps > 30);
+    CHECK(stalePairs == 0);
+}

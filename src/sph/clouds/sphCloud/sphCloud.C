@@ -411,6 +411,10 @@ void Foam::SPH::sphCloud::reorderStorage()
         if (i < nFluid_) newToOld[n++] = i;
     }
     reorderFluid(newToOld);
+
+    // The neighbour list held the old indices: rebuilt for the new order,
+    // for what reads it between steps (function objects' neighbour counts)
+    search_.build(x_);
 }
 
 

@@ -93,6 +93,12 @@ public:
         //- Rebuild the grid and the neighbour list of all particles x
         void build(const UList<point>& x);
 
+        //- Search radius
+        scalar radius() const noexcept
+        {
+            return radius_;
+        }
+
         //- Neighbour list offsets (size n+1)
         const labelList& neighbourStart() const noexcept
         {
