@@ -96,7 +96,8 @@ TEST_CASE("suspensions settle at the drag model's settling velocity", "[mixture]
 
 TEST_CASE("sediment volume: paper form drifts, conservative form does not", "[mixture][conservation]")
 {
-    for (const word form : {"paper", "conservative"})
+    // The conservative form with either pairwise flux (sedimentFlux)
+    for (const word form : {"paper", "conservative", "conservativeGodunov"})
     {
         DYNAMIC_SECTION(form)
         {
@@ -104,7 +105,12 @@ TEST_CASE("sediment volume: paper form drifts, conservative form does not", "[mi
             // A sediment slab in the upper half: sharp alpha gradients
             tc.setUniform("alpha.sediment", 0.0);
             tc.setUniform("alpha.water", 1.0);
-            tc.sphProperties().set("sedimentConservation", form);
+            const bool godunov = form == "conservativeGodunov";
+            tc.sphProperties().set
+            (
+                "sedimentConservation", godunov ? word("conservative") : form
+            );
+            if (godunov) tc.sphProperties().set("sedimentFlux", "Godunov");
             tc.sphProperties().set("drag", "WenYu");
 
             // alpha 0.3 above y = 0.03 m
@@ -126,7 +132,7 @@ TEST_CASE("sediment volume: paper form drifts, conservative form does not", "[mi
 
             INFO(form << ": relative sediment volume drift " << drift
                 << " after 0.05 s (clipped " << cloud.clippedVolume()/v0 << ")");
-            if (form == "conservative")
+            if (form != "paper")
             {
                 CHECK(std::abs(drift) < 1e-10);
                 // Each particle keeps its water mass: round-off only

@@ -31,6 +31,13 @@ Foam::SPH::mixtureCloud::conservationNames
     { conservationType::conservative, "conservative" },
 });
 
+const Foam::Enum<Foam::SPH::mixtureCloud::sedimentFluxType>
+Foam::SPH::mixtureCloud::sedimentFluxNames
+({
+    { sedimentFluxType::meanDrift, "meanDrift" },
+    { sedimentFluxType::Godunov, "Godunov" },
+});
+
 const Foam::Enum<Foam::SPH::mixtureCloud::contactFractionType>
 Foam::SPH::mixtureCloud::contactFractionNames
 ({
@@ -95,6 +102,13 @@ Foam::SPH::mixtureCloud::mixtureCloud
             "sedimentConservation", dict, conservationType::conservative
         )
     ),
+    sedimentFlux_
+    (
+        sedimentFluxNames.getOrDefault
+        (
+            "sedimentFlux", dict, sedimentFluxType::meanDrift
+        )
+    ),
     contactFraction_
     (
         contactFractionNames.getOrDefault
@@ -135,6 +149,8 @@ Foam::SPH::mixtureCloud::mixtureCloud
             << dragIntegrationNames[dragIntegration_] << nl
             << "    sedimentConservation "
             << conservationNames[conservation_] << nl
+            << "    sedimentFlux "
+            << sedimentFluxNames[sedimentFlux_] << nl
             << "    contactFraction "
             << contactFractionNames[contactFraction_] << nl;
 
@@ -535,6 +551,41 @@ Foam::scalar Foam::SPH::mixtureCloud::skeletonShearRate(const label a) const
 }
 
 
+Foam::scalar Foam::SPH::mixtureCloud::pairSedimentFlux
+(
+    const label a,
+    const label b,
+    const vector& gradW
+) const
+{
+    const scalar alphaB = alphaS_[b];
+    const scalar qa = (Us_[a] - u_[a]) & gradW;
+    const scalar qb = (Us_[b] - u_[b]) & gradW;
+
+    if (sedimentFlux_ == sedimentFluxType::meanDrift)
+    {
+        // Sediment crosses from a to b where the mean drift u^s - u^f
+        // points along gradW (towards b), carrying the upwind particle's
+        // alpha^s: a particle without sediment cannot give any, whatever
+        // its neighbour's flux
+        const scalar q = 0.5*(qa + qb);
+        return (q > 0 ? alphaS_[a] : alphaB)*q;
+    }
+
+    // Godunov's flux of the sedimentation law d(alpha)/dt + div(alpha w) = 0
+    // between the states of a and b (Kynch): from the looser to the denser
+    // state the smaller of the two particles' fluxes alpha w.gradW passes,
+    // from the denser to the looser the larger.  Sediment falling on a
+    // packed particle, whose own grains rest, stops there instead of
+    // crowding into it; between equal drifts it is the upwind flux.  Ties
+    // are ordered by the particles' ids, so that a and b see the same flux.
+    const scalar ja = alphaS_[a]*qa, jb = alphaB*qb;
+    const bool looserA =
+        alphaS_[a] < alphaB || (alphaS_[a] == alphaB && id_[a] < id_[b]);
+    return looserA ? min(ja, jb) : max(ja, jb);
+}
+
+
 void Foam::SPH::mixtureCloud::mixtureRates(const label a)
 {
     const scalar rhoS = sediment_->rho();
@@ -591,14 +642,7 @@ void Foam::SPH::mixtureCloud::mixtureRates(const label a)
 
         if (conservative && !bIsWall)
         {
-            // Sediment crosses from a to b where the mean drift
-            // u^s - u^f points along gradW (towards b), carrying the
-            // upwind particle's alpha^s: a particle without sediment
-            // cannot give any, whatever its neighbour's flux
-            const vector drift = 0.5*((Us_[a] - u_[a]) + (Us_[b] - u_[b]));
-            const scalar driftGradW = drift & gradW;
-            const scalar alphaUpwind = driftGradW > 0 ? alphaA : alphaS_[b];
-            sedFlux += Vb*2*alphaUpwind*driftGradW;
+            sedFlux += Vb*2*pairSedimentFlux(a, b, gradW);
         }
 
         if (stress)

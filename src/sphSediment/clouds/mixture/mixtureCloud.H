@@ -157,6 +157,10 @@ public:
     enum class conservationType { paper, conservative };
     static const Enum<conservationType> conservationNames;
 
+    //- The pairwise sediment flux of the conservative form
+    enum class sedimentFluxType { meanDrift, Godunov };
+    static const Enum<sedimentFluxType> sedimentFluxNames;
+
     //- Which sediment fraction sets the contact stresses
     enum class contactFractionType { particle, neighbourhood };
     static const Enum<contactFractionType> contactFractionNames;
@@ -177,6 +181,7 @@ private:
 
         dragIntegrationType dragIntegration_;
         conservationType conservation_;
+        sedimentFluxType sedimentFlux_;
         contactFractionType contactFraction_;
 
         //- Lower bound of alpha^s in divisions
@@ -245,6 +250,15 @@ private:
         //  contactFraction neighbourhood the larger of alpha^s and its
         //  Shepard average over the fluid neighbours (V_ must be current)
         void updateContactFraction();
+
+        //- Conservative form: the sediment flux alpha^s w.gradW from a to b
+        //  (w = u^s - u^f) of the pair, antisymmetric in (a, b)
+        scalar pairSedimentFlux
+        (
+            const label a,
+            const label b,
+            const vector& gradW
+        ) const;
 
         //- DeltaV of eq. (12) of particle i
         scalar paperVolume(const label i) const;
