@@ -212,112 +212,48 @@ TEST_CASE("a packed bed under still water carries its submerged weight for 2 s",
     // stress, GidaspowErgunWenYu drag, conservative form.  At rest the
     // skeleton must carry the submerged weight,
     //   dP^s/dy = -alpha^s (rho^s - rho^f) g,
-    // alpha^s must stay <= alphaMax and the surface must not move -- with
-    // either contactFraction
-    for (const word fraction : {"particle", "neighbourhood"})
-    {
-        INFO("contactFraction " << fraction);
-        SPHtest::testCase tc("test/cases/sedimentBed", "bedAtRest");
-        tc.sphProperties().set("contactFraction", fraction);
-        autoPtr<SPH::sphCloud> cloudPtr = tc.makeCloud();
-        SPH::mixtureCloud& cloud = asMixture(cloudPtr.ref());
+    // alpha^s must stay <= alphaMax and the surface must not move.
+    SPHtest::testCase tc("test/cases/sedimentBed", "bedAtRest");
+    autoPtr<SPH::sphCloud> cloudPtr = tc.makeCloud();
+    SPH::mixtureCloud& cloud = asMixture(cloudPtr.ref());
 
-        const scalar alphaMax = cloud.sediment().alphaMax();
-        const scalar alphaBed = 0.25;   // bed particles start above 0.52
-        const scalar surface0 = bedSurface(cloud, alphaBed);
-        const scalar depth = surface0;  // the bed rests on y = 0
-        const scalar sediment0 = cloud.sedimentVolume();
-        const scalar water0 = cloud.waterMass();
+    const scalar alphaMax = cloud.sediment().alphaMax();
+    const scalar alphaBed = 0.25;   // bed particles start above 0.52
+    const scalar surface0 = bedSurface(cloud, alphaBed);
+    const scalar depth = surface0;  // the bed rests on y = 0
+    const scalar sediment0 = cloud.sedimentVolume();
+    const scalar water0 = cloud.waterMass();
 
-        scalar maxAlpha = 0;
-        tc.run
-        (
-            cloud,
-            2.0,
-            [&](const SPH::sphCloud&)
-            {
-                maxAlpha = max(maxAlpha, max(SubList<scalar>(cloud.alphaS(), cloud.nFluid())));
-            }
-        );
-
-        // The interior of the bed: away from the floor's and the surface's
-        // truncated kernels
-        const Tuple2<scalar, scalar> grad =
-            sedimentStressGradient(cloud, 0.2*depth, 0.7*depth);
-        const scalar submerged =
-            (cloud.sediment().rho() - cloud.water().rho())*mag(cloud.g());
-        const scalar expected = -grad.second()*submerged;
-        const scalar surfaceMove = bedSurface(cloud, alphaBed) - surface0;
-
-        INFO("dPs/dy " << grad.first() << " Pa/m, submerged weight " << expected
-            << " Pa/m (ratio " << grad.first()/expected << "); surface moved "
-            << surfaceMove << " m of " << depth << " m; max alpha " << maxAlpha);
-        CHECK(std::abs(grad.first()/expected - 1) < 0.05);
-        CHECK(maxAlpha <= alphaMax);
-        CHECK(std::abs(surfaceMove) < 0.02*depth);
-        // Conserved to round-off, and nothing clipped at 0 or alphaMax
-        CHECK(std::abs(cloud.sedimentVolume()/sediment0 - 1) < 1e-10);
-        CHECK(std::abs(cloud.clippedVolume()/sediment0) < 1e-10);
-        CHECK(std::abs(cloud.waterMass()/water0 - 1) < 1e-12);
-    }
-}
-
-
-TEST_CASE("a loose particle inside a packed bed rests on it with contactFraction neighbourhood", "[mixture][bed]")
-{
-    // The bed case with alpha^s 0.55 everywhere but one particle of the
-    // bed's middle at 0.45 (below alphaMinFriction 0.5: no contact of its
-    // own; its Shepard average, itself included, is above 0.5).
-    // After a few steps, with contactFraction particle that particle carries
-    // no contact stress; with neighbourhood its P^s is that of a fraction
-    // between its own and the packed bed's, so 0 < P^s <= the bed's largest
-    const point loose(0.010, 0.018, 0);
-    for (const word fraction : {"particle", "neighbourhood"})
-    {
-        INFO("contactFraction " << fraction);
-        SPHtest::testCase tc("test/cases/sedimentBed", "looseParticle");
-        const scalar dp = tc.sphProperties().get<scalar>("dp");
-        auto inLoose = [&](const point& c)
+    scalar maxAlpha = 0;
+    tc.run
+    (
+        cloud,
+        2.0,
+        [&](const SPH::sphCloud&)
         {
-            return mag(c.x() - loose.x()) < 0.5*dp && mag(c.y() - loose.y()) < 0.5*dp;
-        };
-        auto alphaS = [&](const point& c)
-        {
-            return c.y() < 0.04 ? (inLoose(c) ? 0.45 : 0.55) : 0.0;
-        };
-        tc.setField("alpha.sediment", alphaS);
-        tc.setField
-        (
-            "alpha.water",
-            [&](const point& c) { return c.y() < 0.08 ? 1 - alphaS(c) : 0.0; }
-        );
-        tc.sphProperties().set("contactFraction", fraction);
-        tc.sphProperties().set("sedimentInitialisation", "given");
-        autoPtr<SPH::sphCloud> cloudPtr = tc.makeCloud();
-        SPH::mixtureCloud& cloud = asMixture(cloudPtr.ref());
-        tc.run(cloud, 2e-4, [](const SPH::sphCloud&){});   // a few steps
-
-        label iLoose = -1;
-        scalar PsBed = 0;
-        for (label i = 0; i < cloud.nFluid(); ++i)
-        {
-            PsBed = max(PsBed, cloud.Ps()[i]);
-            if (inLoose(cloud.x()[i])) iLoose = i;
+            maxAlpha = max(maxAlpha, max(SubList<scalar>(cloud.alphaS(), cloud.nFluid())));
         }
-        REQUIRE(iLoose >= 0);
-        INFO("loose particle alpha " << cloud.alphaS()[iLoose] << ", P^s "
-            << cloud.Ps()[iLoose] << " Pa; largest P^s of the bed " << PsBed);
-        REQUIRE(cloud.alphaS()[iLoose] < 0.46);
-        if (fraction == "particle")
-        {
-            CHECK(cloud.Ps()[iLoose] == 0);
-        }
-        else
-        {
-            CHECK(cloud.Ps()[iLoose] > 0);
-            CHECK(cloud.Ps()[iLoose] <= PsBed);
-        }
-    }
+    );
+
+    // The interior of the bed: away from the floor's and the surface's
+    // truncated kernels
+    const Tuple2<scalar, scalar> grad =
+        sedimentStressGradient(cloud, 0.2*depth, 0.7*depth);
+    const scalar submerged =
+        (cloud.sediment().rho() - cloud.water().rho())*mag(cloud.g());
+    const scalar expected = -grad.second()*submerged;
+    const scalar surfaceMove = bedSurface(cloud, alphaBed) - surface0;
+
+    INFO("dPs/dy " << grad.first() << " Pa/m, submerged weight " << expected
+        << " Pa/m (ratio " << grad.first()/expected << "); surface moved "
+        << surfaceMove << " m of " << depth << " m; max alpha " << maxAlpha);
+    CHECK(std::abs(grad.first()/expected - 1) < 0.05);
+    CHECK(maxAlpha <= alphaMax);
+    CHECK(std::abs(surfaceMove) < 0.02*depth);
+    // Conserved to round-off, and nothing clipped at 0 or alphaMax
+    CHECK(std::abs(cloud.sedimentVolume()/sediment0 - 1) < 1e-10);
+    CHECK(std::abs(cloud.clippedVolume()/sediment0) < 1e-10);
+    CHECK(std::abs(cloud.waterMass()/water0 - 1) < 1e-12);
 }
 
 

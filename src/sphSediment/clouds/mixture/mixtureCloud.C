@@ -38,13 +38,6 @@ Foam::SPH::mixtureCloud::sedimentFluxNames
     { sedimentFluxType::Godunov, "Godunov" },
 });
 
-const Foam::Enum<Foam::SPH::mixtureCloud::contactFractionType>
-Foam::SPH::mixtureCloud::contactFractionNames
-({
-    { contactFractionType::particle, "particle" },
-    { contactFractionType::neighbourhood, "neighbourhood" },
-});
-
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -106,14 +99,7 @@ Foam::SPH::mixtureCloud::mixtureCloud
     (
         sedimentFluxNames.getOrDefault
         (
-            "sedimentFlux", dict, sedimentFluxType::meanDrift
-        )
-    ),
-    contactFraction_
-    (
-        contactFractionNames.getOrDefault
-        (
-            "contactFraction", dict, contactFractionType::particle
+            "sedimentFlux", dict, sedimentFluxType::Godunov
         )
     ),
     residualAlpha_(1e-6),
@@ -150,9 +136,7 @@ Foam::SPH::mixtureCloud::mixtureCloud
             << "    sedimentConservation "
             << conservationNames[conservation_] << nl
             << "    sedimentFlux "
-            << sedimentFluxNames[sedimentFlux_] << nl
-            << "    contactFraction "
-            << contactFractionNames[contactFraction_] << nl;
+            << sedimentFluxNames[sedimentFlux_] << nl;
 
         if (restarted())
         {
@@ -184,7 +168,6 @@ void Foam::SPH::mixtureCloud::initialiseSediment()
     dalphaSdt_.setSize(n, 0);
     dUsdt_.setSize(n, Zero);
     V_.setSize(n, pow(dp_, nDim_));
-    alphaC_.setSize(n, 0);
     Ps_.setSize(n, 0);
     muS_.setSize(n, 0);
     beta_.setSize(n, 0);
@@ -361,18 +344,12 @@ void Foam::SPH::mixtureCloud::updateClosures()
     scalar maxWave2 = 0, maxNu = 0, maxLambda = 0;
     label nContact = 0;
 
-    #pragma omp parallel for schedule(static)
-    for (label a = 0; a < nFluid_; ++a)
-    {
-        V_[a] = volume(a);
-    }
-    updateContactFraction();
-
     #pragma omp parallel for schedule(static) reduction(max:maxWave2, maxNu, maxLambda)
     for (label a = 0; a < nFluid_; ++a)
     {
+        V_[a] = volume(a);
         const scalar alpha = alphaS_[a];
-        Ps_[a] = stress_->active() ? stress_->pressure(alphaC_[a]) : 0;
+        Ps_[a] = stress_->active() ? stress_->pressure(alpha) : 0;
 
         const scalar magUr = mag(u_[a] - Us_[a]);
         beta_[a] = drag_->K(alpha, magUr);
@@ -384,8 +361,7 @@ void Foam::SPH::mixtureCloud::updateClosures()
 
         if (stress_->active())
         {
-            maxWave2 =
-                max(maxWave2, stress_->pressureModulus(alphaC_[a])/rhoS);
+            maxWave2 = max(maxWave2, stress_->pressureModulus(alpha)/rhoS);
         }
     }
 
@@ -412,14 +388,12 @@ void Foam::SPH::mixtureCloud::updateClosures()
         if (sumW > VSMALL)
         {
             alphaS_[w] = sumAlphaW/sumW;
-            alphaC_[w] = alphaS_[w];
             Ps_[w] = max((sumPsW + deltaRho*(g_ & sumAlphaRW))/sumW, 0);
             Us_[w] = -sumUsW/sumW;
         }
         else
         {
             alphaS_[w] = 0;
-            alphaC_[w] = 0;
             Ps_[w] = 0;
             Us_[w] = Zero;
         }
@@ -433,10 +407,10 @@ void Foam::SPH::mixtureCloud::updateClosures()
         for (label a = 0; a < nFluid_; ++a)
         {
             // mixtureRates applies the contact stresses where grains touch
-            if (alphaC_[a] >= stress_->alphaMinFriction()) ++nContact;
+            if (alphaS_[a] >= stress_->alphaMinFriction()) ++nContact;
 
             const scalar magD = skeletonShearRate(a);
-            muS_[a] = stress_->viscosity(alphaC_[a], Ps_[a], magD);
+            muS_[a] = stress_->viscosity(alphaS_[a], Ps_[a], magD);
             maxNu = max(maxNu, muS_[a]/(max(alphaS_[a], 0.1)*rhoS));
         }
 
@@ -467,41 +441,6 @@ void Foam::SPH::mixtureCloud::updateClosures()
 }
 
 
-void Foam::SPH::mixtureCloud::updateContactFraction()
-{
-    if (contactFraction_ == contactFractionType::particle)
-    {
-        SubList<scalar>(alphaC_, nFluid_) = SubList<scalar>(alphaS_, nFluid_);
-        return;
-    }
-
-    // Grain contact is a property of the neighbourhood, not of one
-    // particle: a particle left looser than the packed grains around it
-    // (alpha^s noise of a sheared bed) still rests on them.  Taking only the
-    // larger value keeps a bed's surface layer, whose average includes the
-    // water above, as it is.
-    const labelList& start = search_.neighbourStart();
-    const labelList& nbr = search_.neighbours();
-    const kernel& W = *kernel_;
-    const scalar W0 = W.W(0);
-
-    #pragma omp parallel for schedule(static)
-    for (label a = 0; a < nFluid_; ++a)
-    {
-        scalar sumVW = V_[a]*W0, sumAlphaVW = alphaS_[a]*V_[a]*W0;
-        for (label k = start[a]; k < start[a + 1]; ++k)
-        {
-            const label b = nbr[k];
-            if (b >= nFluid_) continue;
-            const scalar VWab = V_[b]*W.W(mag(x_[a] - x_[b]));
-            sumVW += VWab;
-            sumAlphaVW += alphaS_[b]*VWab;
-        }
-        alphaC_[a] = max(alphaS_[a], sumAlphaVW/sumVW);
-    }
-}
-
-
 Foam::scalar Foam::SPH::mixtureCloud::skeletonShearRate(const label a) const
 {
     const labelList& start = search_.neighbourStart();
@@ -520,7 +459,7 @@ Foam::scalar Foam::SPH::mixtureCloud::skeletonShearRate(const label a) const
     for (label k = start[a]; k < start[a + 1]; ++k)
     {
         const label b = nbr[k];
-        if (b < nFluid_ && alphaC_[b] < alphaContact) continue;
+        if (b < nFluid_ && alphaS_[b] < alphaContact) continue;
 
         const vector rab = x_[a] - x_[b];
         const vector VgradW = V_[b]*W.F(mag(rab))*rab;
@@ -594,7 +533,7 @@ void Foam::SPH::mixtureCloud::mixtureRates(const label a)
     // (alpha^s >= alphaMinFriction, where the compaction law starts): a
     // clear-water particle next to the bed feels no push from it
     const bool stress =
-        stress_->active() && alphaC_[a] >= stress_->alphaMinFriction();
+        stress_->active() && alphaS_[a] >= stress_->alphaMinFriction();
     const bool conservative = conservation_ == conservationType::conservative;
     const bool disperse = dispersion_->active();
     const scalar Da = disperse ? dispersion_->diffusivity(nut_[a]) : 0;
@@ -785,7 +724,6 @@ void Foam::SPH::mixtureCloud::reorderFluid(const labelList& newToOld)
     permuteFirst(dalphaSdt_, newToOld);
     permuteFirst(dUsdt_, newToOld);
     permuteFirst(V_, newToOld);
-    permuteFirst(alphaC_, newToOld);
     permuteFirst(Ps_, newToOld);
     permuteFirst(muS_, newToOld);
     permuteFirst(beta_, newToOld);
@@ -811,7 +749,6 @@ void Foam::SPH::mixtureCloud::compactFluid(const boolList& keep)
         compactFirst(dalphaSdt_, keep);
         compactFirst(dUsdt_, keep);
         compactFirst(V_, keep);
-        compactFirst(alphaC_, keep);
         compactFirst(Ps_, keep);
         compactFirst(muS_, keep);
         compactFirst(beta_, keep);
@@ -913,7 +850,7 @@ Foam::label Foam::SPH::mixtureCloud::nSedimentFields() const
             dalphaSdt_.size(), dsedVoldt_.size(), label(dUsdt_.size()),
             alphaS0_.size(), label(Us0_.size()), sedVol0_.size(),
             waterMass_.size(), partialDensity_.size(),
-            V_.size(), alphaC_.size(), Ps_.size(), muS_.size(), beta_.size(),
+            V_.size(), Ps_.size(), muS_.size(), beta_.size(),
             shearRate_.size(), label(shearPull_.size())
         }
     )

@@ -40,12 +40,6 @@ Description
       particle only where alpha^s >= alphaMinFriction (grains in contact,
       where the compaction law starts); a clear-water particle next to the
       bed feels no push from it;
-    - contactFraction (default particle) names the alpha^s that decides
-      whether grains touch and sets P^s and the friction: the particle's
-      own, or (neighbourhood) the larger of it and its Shepard average over
-      the fluid neighbours -- a particle left looser than the packed grains
-      around it rests on them; a bed's surface layer, whose average
-      includes the water above, keeps its own value;
     - the drag term divides beta by max(alpha^s, residualAlpha); for
       alpha^s -> 0 the sediment velocity then relaxes to the water velocity
       plus the settling slip;
@@ -106,7 +100,6 @@ Usage
     sedimentStress  { type muI; mus 0.466; mu2 0.73; I0 0.28; }
     dragIntegration implicit;           // or explicit
     sedimentConservation conservative;  // or paper (eq. 18 as printed)
-    contactFraction particle;           // or neighbourhood
     sedimentInitialisation given;       // or lithostatic: alpha^s set to
                                         // the compaction that carries the
                                         // bed's submerged weight
@@ -161,10 +154,6 @@ public:
     enum class sedimentFluxType { meanDrift, Godunov };
     static const Enum<sedimentFluxType> sedimentFluxNames;
 
-    //- Which sediment fraction sets the contact stresses
-    enum class contactFractionType { particle, neighbourhood };
-    static const Enum<contactFractionType> contactFractionNames;
-
 
 private:
 
@@ -182,7 +171,6 @@ private:
         dragIntegrationType dragIntegration_;
         conservationType conservation_;
         sedimentFluxType sedimentFlux_;
-        contactFractionType contactFraction_;
 
         //- Lower bound of alpha^s in divisions
         scalar residualAlpha_;
@@ -209,7 +197,6 @@ private:
             scalarField partialDensity_; //!< (1 - alpha^s) rho^f advanced
                                          //   (conservative)
             scalarField V_;         //!< DeltaV of eq. (12)
-            scalarField alphaC_;    //!< alpha^s of the contact stresses
             scalarField Ps_;        //!< Sediment normal stress
             scalarField muS_;       //!< Sediment effective viscosity
             scalarField beta_;      //!< Drag coefficient
@@ -245,11 +232,6 @@ private:
         //- DeltaV of particle i: eq. (12) (paper form), or the volume of
         //  its sediment plus its water, s + m^f/rho^f (conservative form)
         scalar volume(const label i) const;
-
-        //- alphaC_ of the fluid particles: alpha^s, or with
-        //  contactFraction neighbourhood the larger of alpha^s and its
-        //  Shepard average over the fluid neighbours (V_ must be current)
-        void updateContactFraction();
 
         //- Conservative form: the sediment flux alpha^s w.gradW from a to b
         //  (w = u^s - u^f) of the pair, antisymmetric in (a, b)

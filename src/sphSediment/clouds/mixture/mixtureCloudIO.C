@@ -50,7 +50,6 @@ void Foam::SPH::mixtureCloud::readSedimentState()
     dalphaSdt_.setSize(n, 0);
     dUsdt_.setSize(n, Zero);
     V_.setSize(n, pow(dp_, nDim_));
-    alphaC_.setSize(n, 0);
     muS_.setSize(n, 0);
     beta_.setSize(n, 0);
     shearRate_.setSize(n, 0);

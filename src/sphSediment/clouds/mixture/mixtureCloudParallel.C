@@ -23,7 +23,7 @@ void Foam::SPH::mixtureCloud::particleFields(particleFieldRefs& f)
         scalarField* s
       : {
             &alphaS_, &V0_, &sedVol_, &waterMass_, &dalphaSdt_, &dsedVoldt_,
-            &alphaS0_, &sedVol0_, &partialDensity_, &V_, &alphaC_, &Ps_, &muS_,
+            &alphaS0_, &sedVol0_, &partialDensity_, &V_, &Ps_, &muS_,
             &beta_, &shearRate_
         }
     )
