@@ -311,13 +311,29 @@ TEST_CASE("a submerged slope flatter than the friction angle stands, a steeper o
     // 0.08 m of water, dp = 4 mm; the quasi-static viscosity cap
     // nuMax = 10 m2/s (implicit) bounds the creep below yield to
     // tau/(rho^s nuMax).  Asserted: the flat slope keeps its angle
-    // (within 2 deg) and moves less than 1 dp in 2 s; the steep one fails.
-    // Its runout ends in a churning suspension at the toe whose final
-    // angle depends on the summation order (OpenMP threads): the goal of
-    // coming to rest within 3 deg of the friction angle is reported with
-    // CHECK_NOFAIL (README, "Submerged slopes").
+    // (within 2 deg) and moves less than 1 dp in 2 s; the steep one fails
+    // (loses more than 10 deg), has come to rest by 2 s (no bed particle,
+    // alpha^s >= 0.5, faster than 2 cm/s: less than 1 dp in 0.2 s, where
+    // the failing face moves at 5-30 cm/s) and rests within 3 deg of the
+    // friction angle.  (With sedimentFlux meanDrift the slumped bed liquefied from
+    // 1.2 s on and ran out to 6-9 deg: README, "Submerged slopes".)
     const scalar frictionAngle = 25;
     const scalar dp = 0.004;
+
+    struct wedgeResult
+    {
+        scalar angle0, angle1, maxMove, bedSpeed;
+    };
+
+    auto largestMove = [](const Map<scalar>& from, const Map<scalar>& to)
+    {
+        scalar maxMove = 0;
+        forAllConstIters(from, iter)
+        {
+            maxMove = max(maxMove, std::abs(to.lookup(iter.key(), 0) - *iter));
+        }
+        return maxMove;
+    };
 
     auto runWedge = [&](const word& name, const scalar theta, const scalar height)
     {
@@ -329,33 +345,40 @@ TEST_CASE("a submerged slope flatter than the friction angle stands, a steeper o
         tc.run(cloud, 2.0, [](const SPH::sphCloud&){});
         const Map<scalar> top1 = bedColumns(cloud, 0.25);
 
-        scalar maxMove = 0;
-        forAllConstIters(top0, iter)
+        scalar bedSpeed = 0;
+        for (label i = 0; i < cloud.nFluid(); ++i)
         {
-            maxMove = max(maxMove, std::abs(top1.lookup(iter.key(), 0) - *iter));
+            if (cloud.alphaS()[i] >= 0.5)
+            {
+                bedSpeed = max(bedSpeed, mag(cloud.Us()[i]));
+            }
         }
-        return FixedList<scalar, 3>
-            ({slopeAngle(top0, dp), slopeAngle(top1, dp), maxMove});
+        return wedgeResult
+        {
+            slopeAngle(top0, dp), slopeAngle(top1, dp),
+            largestMove(top0, top1), bedSpeed
+        };
     };
 
-    const FixedList<scalar, 3> flat = runWedge("slopeFlat", 15, 0.04);
-    const FixedList<scalar, 3> steep = runWedge("slopeSteep", 40, 0.06);
+    const wedgeResult flat = runWedge("slopeFlat", 15, 0.04);
+    const wedgeResult steep = runWedge("slopeSteep", 40, 0.06);
 
-    WARN("15 deg wedge: angle " << flat[0] << " -> " << flat[1]
-        << " deg, largest column-top move " << flat[2] << " m");
-    WARN("40 deg wedge: angle " << steep[0] << " -> " << steep[1]
-        << " deg, largest column-top move " << steep[2] << " m");
+    WARN("15 deg wedge: angle " << flat.angle0 << " -> " << flat.angle1
+        << " deg, largest column-top move " << flat.maxMove << " m");
+    WARN("40 deg wedge: angle " << steep.angle0 << " -> " << steep.angle1
+        << " deg, largest column-top move " << steep.maxMove
+        << " m, largest bed sediment speed at 2 s " << steep.bedSpeed << " m/s");
 
-    // What holds: a slope steeper than the friction angle does not stand
-    CHECK(steep[0] - steep[1] > 10);
+    // A slope steeper than the friction angle does not stand, comes to
+    // rest, and rests near the friction angle
+    CHECK(steep.angle0 - steep.angle1 > 10);
+    CHECK(steep.bedSpeed < 0.02);
+    CHECK(std::abs(steep.angle1 - frictionAngle) < 3);
 
     // A slope flatter than the friction angle stands (before the strain
     // rate ignored clear-water neighbours: 14.6 -> 6.8 deg at 2 s)
-    CHECK(std::abs(flat[1] - flat[0]) < 2);
-    CHECK(flat[2] < dp);
-
-    // Reported, not asserted (see above)
-    CHECK_NOFAIL(std::abs(steep[1] - frictionAngle) < 3);
+    CHECK(std::abs(flat.angle1 - flat.angle0) < 2);
+    CHECK(flat.maxMove < dp);
 }
 
 

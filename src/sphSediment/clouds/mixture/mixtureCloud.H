@@ -64,16 +64,28 @@ Description
     Sediment conservation (sedimentConservation): "paper" integrates
     eq. (18), which is not antisymmetric between particles, so the total
     sediment volume sum alpha^s DeltaV drifts; "conservative" integrates each
-    particle's sediment volume s_a = alpha^s_a DeltaV_a with the pairwise
-    antisymmetric, upwind flux
-        ds_a/dt = -DeltaV_a sum_b DeltaV_b 2 alpha^s_up (w_ab.gradW),
-        w_ab = ((u^s - u^f)_a + (u^s - u^f)_b)/2,
-    alpha^s_up that of a if w_ab.gradW > 0 (sediment leaving a) else of b,
-    between fluid particles (none through walls), which keeps the total to
-    round-off and never takes sediment from a particle that has none (the
-    central form (j_a + j_b), j = alpha^s (u^s - u^f), did: clear water
-    above a bed lost sediment it did not hold, and the clipping at 0 then
-    created 0.3 % of the bed's volume in 2 s).  The same form keeps each particle's water mass
+    particle's sediment volume s_a = alpha^s_a DeltaV_a with a pairwise
+    antisymmetric flux between fluid particles (none through walls),
+        ds_a/dt = -DeltaV_a sum_b DeltaV_b 2 F_ab,
+    which keeps the total to round-off and never takes sediment from a
+    particle that has none.  With j_a = alpha^s_a (w_a.gradW),
+    w = u^s - u^f (the drift):
+    - sedimentFlux Godunov (the default): Godunov's flux of the Kynch
+      sedimentation law between the two particles' states, F_ab =
+      min(j_a, j_b) if alpha^s_a < alpha^s_b, max(j_a, j_b) otherwise (ties
+      by particle id).  Sediment drifting onto a particle whose own grains
+      rest (a packed bed) stops there;
+    - sedimentFlux meanDrift: the upwind flux of the pair's mean drift,
+      F_ab = alpha^s_up (w_ab.gradW), w_ab = (w_a + w_b)/2, alpha^s_up that
+      of a if w_ab.gradW > 0 else of b.  The two agree where w_a = w_b;
+      where a loose particle's grains settle onto resting ones, meanDrift
+      still passes half their drift into the packed particle, which
+      over-compacts while the loose one empties: a slumped slope splits
+      into packed and clear-water particles, the latter rise through the
+      bed as buoyant pockets and the deposit liquefies (a 40 deg submerged
+      slope ran out to 9 deg; Godunov: 26.5 deg at rest).
+    (A central form (j_a + j_b) took sediment from clear water above a bed,
+    which the clip at 0 then turned into 0.3 % of the bed's volume in 2 s.)  The same form keeps each particle's water mass
     m^f = (1 - alpha^s) rho^f DeltaV constant: eq. (16) advances the partial
     water density (1 - alpha^s) rho^f, DeltaV = m^f/((1 - alpha^s) rho^f),
     alpha^s = s/DeltaV and rho^f = m^f/(DeltaV - s) -- sediment moving into
@@ -100,6 +112,7 @@ Usage
     sedimentStress  { type muI; mus 0.466; mu2 0.73; I0 0.28; }
     dragIntegration implicit;           // or explicit
     sedimentConservation conservative;  // or paper (eq. 18 as printed)
+    sedimentFlux    Godunov;            // or meanDrift (conservative form)
     sedimentInitialisation given;       // or lithostatic: alpha^s set to
                                         // the compaction that carries the
                                         // bed's submerged weight
