@@ -96,8 +96,9 @@ TEST_CASE("suspensions settle at the drag model's settling velocity", "[mixture]
 
 TEST_CASE("sediment volume: paper form drifts, conservative form does not", "[mixture][conservation]")
 {
-    // The conservative form with either pairwise flux (sedimentFlux)
-    for (const word form : {"paper", "conservative", "conservativeGodunov"})
+    // The conservative form with either pairwise flux (sedimentFlux:
+    // Godunov, the default, and meanDrift)
+    for (const word form : {"paper", "conservative", "conservativeMeanDrift"})
     {
         DYNAMIC_SECTION(form)
         {
@@ -105,12 +106,12 @@ TEST_CASE("sediment volume: paper form drifts, conservative form does not", "[mi
             // A sediment slab in the upper half: sharp alpha gradients
             tc.setUniform("alpha.sediment", 0.0);
             tc.setUniform("alpha.water", 1.0);
-            const bool godunov = form == "conservativeGodunov";
+            const bool meanDrift = form == "conservativeMeanDrift";
             tc.sphProperties().set
             (
-                "sedimentConservation", godunov ? word("conservative") : form
+                "sedimentConservation", meanDrift ? word("conservative") : form
             );
-            if (godunov) tc.sphProperties().set("sedimentFlux", "Godunov");
+            if (meanDrift) tc.sphProperties().set("sedimentFlux", "meanDrift");
             tc.sphProperties().set("drag", "WenYu");
 
             // alpha 0.3 above y = 0.03 m
