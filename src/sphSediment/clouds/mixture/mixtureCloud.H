@@ -85,7 +85,8 @@ Description
       bed as buoyant pockets and the deposit liquefies (a 40 deg submerged
       slope ran out to 9 deg; Godunov: 26.5 deg at rest).
     (A central form (j_a + j_b) took sediment from clear water above a bed,
-    which the clip at 0 then turned into 0.3 % of the bed's volume in 2 s.)  The same form keeps each particle's water mass
+    which the clip at 0 then turned into 0.3 % of the bed's volume in 2 s.)
+    The same form keeps each particle's water mass
     m^f = (1 - alpha^s) rho^f DeltaV constant: eq. (16) advances the partial
     water density (1 - alpha^s) rho^f, DeltaV = m^f/((1 - alpha^s) rho^f),
     alpha^s = s/DeltaV and rho^f = m^f/(DeltaV - s) -- sediment moving into
