@@ -616,6 +616,12 @@ TEST_CASE("bad two-phase input stops with FatalIOError", "[mixture][input]")
         {"turbulentDispersion", "turbulence", "laminar", "Smagorinsky"});
     checkNames(errorOf([](SPHtest::testCase& tc)
         {
+            tc.sphProperties().set("sedimentConservation", "paper");
+            tc.sphProperties().set("sedimentFlux", "meanDrift");
+        }),
+        {"sedimentFlux", "meanDrift", "paper", "conservative"});
+    checkNames(errorOf([](SPHtest::testCase& tc)
+        {
             tc.sphProperties().set("turbulence", "Smagorinsky");
             dictionary d; d.add("type", "SchmidtNumber");
             tc.sphProperties().set("turbulentDispersion", d);

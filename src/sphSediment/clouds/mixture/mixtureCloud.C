@@ -128,6 +128,21 @@ Foam::SPH::mixtureCloud::mixtureCloud
                 << "    set turbulence Smagorinsky, or turbulentDispersion none"
                 << nl << exit(FatalIOError);
         }
+        if
+        (
+            conservation_ == conservationType::paper
+         && dict.found("sedimentFlux")
+        )
+        {
+            // Eq. (18) has no pairwise flux: a flux named here would be
+            // ignored without a word
+            FatalIOErrorInFunction(dict)
+                << "sedimentFlux " << dict.get<word>("sedimentFlux") << " in "
+                << dict.name() << " applies to sedimentConservation"
+                << " conservative only, but sedimentConservation is paper" << nl
+                << "    remove sedimentFlux, or set sedimentConservation"
+                << " conservative" << nl << exit(FatalIOError);
+        }
         residualAlpha_ =
             getBoundedOrDefault(dict, "residualAlpha", 1e-6, 0, 0.1, false, true);
 

@@ -84,6 +84,7 @@ Description
       into packed and clear-water particles, the latter rise through the
       bed as buoyant pockets and the deposit liquefies (a 40 deg submerged
       slope ran out to 9 deg; Godunov: 26.5 deg at rest).
+    Naming sedimentFlux with sedimentConservation paper is an error.
     (A central form (j_a + j_b) took sediment from clear water above a bed,
     which the clip at 0 then turned into 0.3 % of the bed's volume in 2 s.)
     The same form keeps each particle's water mass
