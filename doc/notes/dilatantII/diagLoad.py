@@ -1,0 +1,38 @@
+#!/usr/bin/python3
+"""Who carries the grains' weight in a mixture run, at every written time:
+over the bed particles (alpha.sediment >= 0.3), the mean of P^s against
+its overburden (the submerged weight of the sediment above in the same
+column of width dp, plus half the particle's own: alpha (rho^s - rho^f) g
+dp per particle), and the mean excess pore pressure p - rho^f g (h - y)
+(h the fluid's top) against the same overburden.  A liquefied skeleton has
+P^s/overburden -> 0 and excess/overburden -> 1.
+
+Usage: diagLoad.py CASE DP [rhoS rhoF]   (defaults 2500, 1000)"""
+import os, sys
+import numpy as np
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "silted"))
+import vtpSeries  # noqa: E402
+
+case, dp = sys.argv[1], float(sys.argv[2])
+rhoS, rhoF = (float(v) for v in (sys.argv[3:5] if len(sys.argv) > 4 else (2500, 1000)))
+g = 9.81
+print("# t nBed sum(Ps)/sum(overburden) sum(excess)/sum(overburden) fracPs0")
+for f in vtpSeries.series(case):
+    d = vtpSeries.read(case, f["name"])
+    x, a = d["x"], d["alpha.sediment"]
+    top = x[:, 1].max() + 0.5*dp
+    bed = np.where(a >= 0.3)[0]
+    if len(bed) == 0:
+        continue
+    sed = np.where(a > 0)[0]
+    col = np.floor(x[sed, 0]/dp).astype(int)
+    w = a[sed]*(rhoS - rhoF)*g*dp
+    over = np.zeros(len(bed))
+    for k, i in enumerate(bed):
+        same = col == int(np.floor(x[i, 0]/dp))
+        above = same & (x[sed, 1] > x[i, 1] + 1e-9)
+        over[k] = w[above].sum() + 0.5*a[i]*(rhoS - rhoF)*g*dp
+    Ps = d["p.sediment"][bed]
+    excess = d["p"][bed] - rhoF*g*(top - x[bed, 1])
+    print("%.3f %d %.3f %.3f %.3f" % (f["time"], len(bed), Ps.sum()/over.sum(),
+          excess.sum()/over.sum(), (Ps <= 0).mean()))
