@@ -7,21 +7,23 @@ dp per particle), and the mean excess pore pressure p - rho^f g (h - y)
 (h the fluid's top) against the same overburden.  A liquefied skeleton has
 P^s/overburden -> 0 and excess/overburden -> 1.
 
-Usage: diagLoad.py CASE DP [rhoS rhoF]   (defaults 2500, 1000)"""
+Usage: diagLoad.py CASE DP [X0 X1]   (the bed particles with X0 < x < X1
+only; rho^s 2500, rho^f 1000)"""
 import os, sys
 import numpy as np
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "silted"))
 import vtpSeries  # noqa: E402
 
 case, dp = sys.argv[1], float(sys.argv[2])
-rhoS, rhoF = (float(v) for v in (sys.argv[3:5] if len(sys.argv) > 4 else (2500, 1000)))
+rhoS, rhoF = 2500.0, 1000.0
+x0, x1 = (float(v) for v in sys.argv[3:5]) if len(sys.argv) > 4 else (-1e30, 1e30)
 g = 9.81
 print("# t nBed sum(Ps)/sum(overburden) sum(excess)/sum(overburden) fracPs0")
 for f in vtpSeries.series(case):
     d = vtpSeries.read(case, f["name"])
     x, a = d["x"], d["alpha.sediment"]
     top = x[:, 1].max() + 0.5*dp
-    bed = np.where(a >= 0.3)[0]
+    bed = np.where((a >= 0.3) & (x[:, 0] > x0) & (x[:, 0] < x1))[0]
     if len(bed) == 0:
         continue
     sed = np.where(a > 0)[0]
