@@ -1172,10 +1172,19 @@ TEST_CASE("a term the scene does not name never runs: evaluation counters", "[mi
     // printed at the end of a run).  After a few steps every counted term
     // is one the scene lists, every listed term has run, and a term it
     // does not name has no count at all.
-    auto runAndCount = [](SPHtest::testCase& tc, const scalar endTime)
+    auto runAndCount = []
+    (
+        SPHtest::testCase& tc,
+        const scalar endTime,
+        double* fluidParticleSteps = nullptr
+    )
     {
         autoPtr<SPH::sphCloud> cloud = tc.makeCloud();
         tc.run(cloud.ref(), endTime, [](const SPH::sphCloud&){});
+        if (fluidParticleSteps)
+        {
+            *fluidParticleSteps = double(cloud->nFluid())*cloud->nSteps();
+        }
         const wordList terms(cloud->activeTerms());
         const HashTable<double>& counts = cloud->termEvaluations();
         std::string listed, counted;
@@ -1222,10 +1231,13 @@ TEST_CASE("a term the scene does not name never runs: evaluation counters", "[mi
         dictionary shifting;
         shifting.add("type", "Lind");
         tcOn.sphProperties().set("particleShifting", shifting);
-        const HashTable<double> on = runAndCount(tcOn, 0.002);
-        // one pass per step over every fluid particle
+        double fluidParticleSteps = 0;
+        const HashTable<double> on =
+            runAndCount(tcOn, 0.002, &fluidParticleSteps);
+        // one pass per step over every fluid particle, whatever the number
+        // of rate evaluations the time scheme takes per step
         CHECK(on.lookup("particleShifting(Lind)", 0) > 0);
-        CHECK(on.lookup("particleShifting(Lind)", 0) == on.lookup("pressure", 0)/2);
+        CHECK(on.lookup("particleShifting(Lind)", 0) == fluidParticleSteps);
     }
 
     SECTION("packed bed: contact stresses counted where grains touch")
