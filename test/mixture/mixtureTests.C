@@ -183,9 +183,10 @@ TEST_CASE("sediment volume: paper form drifts, conservative form does not", "[mi
             const scalar drift =
                 (cloud.sedimentVolume() + cloud.clippedVolume() - v0)/v0;
             const scalar waterDrift = cloud.waterMass()/water0 - 1;
-            INFO(form << ": relative water mass drift " << waterDrift);
+            // WARN: the figures of doc/validation.md §2.2, read from the log
+            WARN(form << ": relative water mass drift " << waterDrift);
 
-            INFO(form << ": relative sediment volume drift " << drift
+            WARN(form << ": relative sediment volume drift " << drift
                 << " after 0.05 s (clipped " << cloud.clippedVolume()/v0 << ")");
             if (form != "paper")
             {
@@ -197,7 +198,6 @@ TEST_CASE("sediment volume: paper form drifts, conservative form does not", "[mi
             {
                 // Measured and reported, not bounded: eq. (18) is not
                 // antisymmetric.  It must still be a small drift.
-                WARN("paper form drift " << drift);
                 CHECK(std::abs(drift) < 0.05);
             }
         }
@@ -369,7 +369,8 @@ TEST_CASE("a packed bed under still water carries its submerged weight for 2 s",
     const scalar expected = -grad.second()*submerged;
     const scalar surfaceMove = bedSurface(cloud, alphaBed) - surface0;
 
-    INFO("dPs/dy " << grad.first() << " Pa/m, submerged weight " << expected
+    // WARN: the figures of doc/validation.md §2.4, read from the test log
+    WARN("dPs/dy " << grad.first() << " Pa/m, submerged weight " << expected
         << " Pa/m (ratio " << grad.first()/expected << "); surface moved "
         << surfaceMove << " m of " << depth << " m; max alpha " << maxAlpha);
     CHECK(std::abs(grad.first()/expected - 1) < 0.05);
@@ -1076,7 +1077,8 @@ TEST_CASE("turbulent dispersion spreads a sediment step as an error function", "
         const scalar exact = 0.5*alpha0*(1 + std::erf((y - y0)/(2*std::sqrt(D*t))));
         maxError = max(maxError, std::abs(cloud.alphaS()[i] - exact));
     }
-    INFO("largest |alpha - erf solution| " << maxError << " (alpha0 " << alpha0
+    // WARN: the figures of doc/validation.md §2.6, read from the test log
+    WARN("t " << t << " s: largest |alpha - erf solution| " << maxError << " (alpha0 " << alpha0
         << "); sediment volume drift " << cloud.sedimentVolume()/v0 - 1);
     CHECK(maxError < 0.05*alpha0);
     CHECK(std::abs(cloud.sedimentVolume()/v0 - 1) < 1e-10);
