@@ -148,6 +148,46 @@ TEST_CASE("every time scheme settles at the drag model's settling velocity", "[m
 }
 
 
+TEST_CASE("implicit drag keeps the acoustic step, explicit drag's step follows the grains' relaxation time", "[mixture][physics][dragIntegration]")
+{
+    // The settling column (alpha^s 0.1, WenYu) to 0.01 s with fine grains.
+    // At these grain Reynolds numbers (< 1e-3) WenYu is Stokes drag, the
+    // relaxation time rho^s d^2/(18 rho^f nu) scales with d^2: explicit
+    // drag's stability limit takes 4x the steps when d halves.  The
+    // implicit exchange is unconditionally stable: its step is the
+    // acoustic one, the same for every d.
+    auto stepsTo = [](const scalar d, const word& integration)
+    {
+        SPHtest::testCase tc
+        (
+            "test/cases/settlingColumn", "dragSteps_" + integration
+        );
+        tc.setUniform("alpha.sediment", 0.1);
+        tc.setUniform("alpha.water", 0.9);
+        tc.sphProperties().set("drag", "WenYu");
+        tc.sphProperties().subDict("sediment").set("d", d);
+        tc.sphProperties().set("dragIntegration", integration);
+        autoPtr<SPH::sphCloud> cloud = tc.makeCloud();
+        tc.run(cloud.ref(), 0.01, [](const SPH::sphCloud&){});
+        return scalar(cloud->nSteps());
+    };
+    const scalar implicit50 = stepsTo(5e-5, "implicit");
+    const scalar implicit10 = stepsTo(1e-5, "implicit");
+    const scalar explicit20 = stepsTo(2e-5, "explicit");
+    const scalar explicit10 = stepsTo(1e-5, "explicit");
+    // WARN: the figures of doc/validation.md §2.3, read from the test log
+    WARN("steps to 0.01 s: implicit d 50/10 um " << implicit50 << " / "
+        << implicit10 << "; explicit d 20/10 um " << explicit20 << " / "
+        << explicit10 << " (ratio " << explicit10/explicit20 << ", d^2: 4)");
+    // the acoustic step moves only with the (tiny) settling speed
+    CHECK(std::abs(implicit10/implicit50 - 1) < 0.01);
+    // d^2 within 10 %: the steps counted include the acoustic ones of the
+    // start and a step rounded to reach 0.01 s
+    CHECK(std::abs(explicit10/explicit20/4 - 1) < 0.1);
+    CHECK(explicit10 > 4*implicit10);
+}
+
+
 TEST_CASE("sediment volume: paper form drifts, conservative form does not", "[mixture][conservation]")
 {
     // The conservative form with either pairwise flux (sedimentFlux:
