@@ -274,7 +274,9 @@ TEST_CASE("the results do not depend on the OpenMP thread count", "[openmp][damB
     // One parallel region per evaluation, dynamic schedules: each particle's
     // sums are added by one thread in the order of its neighbour list, so 1
     // and 2 threads give the same bits (threads for any particle count:
-    // ompMinParticles 0).  Turbulence on, for the eddy-viscosity pass.
+    // ompMinParticles 0; threads fixed: 2 threads at every step, see
+    // threadsTests.C for a count that changes).  Turbulence on, for the
+    // eddy-viscosity pass.
     // Second scene: the DualSPHysics-like settings (dynamic walls, whose
     // density evolves: the walls' continuity pass)
     #ifdef _OPENMP
@@ -282,11 +284,13 @@ TEST_CASE("the results do not depend on the OpenMP thread count", "[openmp][damB
     const auto turbulent = [](dictionary& d)
     {
         d.set("ompMinParticles", 0);
+        d.set("threads", "fixed");
         d.set("turbulence", dictionary(IStringStream("type Smagorinsky; Cs 0.12;")()));
     };
     const auto dynamicWalls = [](dictionary& d)
     {
         d.set("ompMinParticles", 0);
+        d.set("threads", "fixed");
         d.set("kernel", "WendlandC2");
         d.set("timeScheme", "Euler");
         d.set("viscosity", dictionary(IStringStream("type artificial; alpha 0.02;")()));
@@ -297,6 +301,7 @@ TEST_CASE("the results do not depend on the OpenMP thread count", "[openmp][damB
     const auto shifted = [](dictionary& d)
     {
         d.set("ompMinParticles", 0);
+        d.set("threads", "fixed");
         d.set("particleShifting", "Lind");
     };
     omp_set_num_threads(1);

@@ -38,6 +38,10 @@ Description
     OMP_WAIT_POLICY=PASSIVE (ompWaitPolicy.H: threads that wait sleep
     instead of spinning, which keeps a 2-thread run fast on a machine where
     another program is running); set OMP_WAIT_POLICY=ACTIVE to spin.
+    The thread count is adaptive by default (threads in sphProperties,
+    adaptiveThreads.H): the steps' wall times are measured and fewer
+    threads are used while they are faster (a busy machine); the log
+    reports each change with the measured times.
 
 \*---------------------------------------------------------------------------*/
 

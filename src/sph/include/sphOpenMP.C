@@ -50,6 +50,14 @@ Foam::label Foam::SPH::maxThreads()
 }
 
 
+void Foam::SPH::setMaxThreads(const label n)
+{
+    #ifdef _OPENMP
+    omp_set_num_threads(n);
+    #endif
+}
+
+
 void Foam::SPH::teamBarrier()
 {
     #pragma omp barrier

@@ -59,6 +59,10 @@ label nTeamThreads();
 //- Threads a parallel region gets (OMP_NUM_THREADS)
 label maxThreads();
 
+//- Set the threads the next parallel regions get (outside a parallel
+//  region; adaptiveThreads)
+void setMaxThreads(const label n);
+
 //- A barrier of the current team (nothing outside a parallel region)
 void teamBarrier();
 
@@ -87,15 +91,19 @@ public:
         setThreads(maxThreads());
     }
 
-    //- Size for n threads (outside a parallel region)
+    //- Size for n threads and start every thread on the first set
+    //  (outside a parallel region, before each region that reduces: a
+    //  thread left out of a smaller team must not resume on the other
+    //  set than the rest when the count changed, adaptiveThreads)
     void setThreads(const label n)
     {
         if (next_.size() < n)
         {
             slots_[0].setSize(n);
             slots_[1].setSize(n);
-            next_.setSize(n, 0);
+            next_.setSize(n);
         }
+        next_ = 0;
     }
 
     //- The team's fold of every thread's part with op (associative and

@@ -12,6 +12,7 @@
 #include "stopSignals.H"
 #include "timeScheduleAccess.H"
 #include "PstreamCombineReduceOps.H"
+#include <chrono>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -116,6 +117,7 @@ Foam::SPH::sphCloud::sphCloud
         getBoundedOrDefault(dict, "neighbourSkin", 0.1, 0, 1)
     ),
     ompMinParticles_(readOmpMinParticles(dict)),
+    threads_(maxThreads(), dict),
     reportInterval_(dict.getOrDefault<label>("reportInterval", 1000)),
     reportWallTime_(getPositiveOrDefault(dict, "reportWallTime", 10)),
     kernel_(nullptr),
@@ -204,7 +206,22 @@ Foam::SPH::sphCloud::sphCloud
         << "    c0 " << eos_->c0() << ", rho0 " << eos_->rho0()
         << ", g " << g_ << nl
         << "    blow-up checks: densityBand " << densityBand_
-        << ", minDeltaT " << minDeltaT_ << nl << endl;
+        << ", minDeltaT " << minDeltaT_ << nl
+        << "    threads " << threads_.mode() << " (OMP_NUM_THREADS "
+        << threads_.nMax() << ", ompMinParticles " << ompMinParticles_
+        << ")" << nl << endl;
+}
+
+
+// * * * * * * * * * * * * * * * * Destructor  * * * * * * * * * * * * * * * //
+
+Foam::SPH::sphCloud::~sphCloud()
+{
+    // The count the cloud was made with, for what runs after it
+    if (threads_.nThreads() != threads_.nMax())
+    {
+        setMaxThreads(threads_.nMax());
+    }
 }
 
 
@@ -557,6 +574,7 @@ void Foam::SPH::sphCloud::updateRates()
     }
     maxReduction_.setThreads(nThreads);
     countReduction_.setThreads(nThreads);
+    search_.setThreads(nThreads);
     pairCount_.setSize(nFluid_);
 
     #pragma omp parallel if (x_.size() >= ompMinParticles_)
@@ -671,12 +689,32 @@ Foam::scalar Foam::SPH::sphCloud::deltaT(const scalar maxDeltaT)
 }
 
 
+void Foam::SPH::sphCloud::adaptThreads(const scalar stepTime)
+{
+    // A serial step says nothing of the threads
+    if (x_.size() < ompMinParticles_)
+    {
+        return;
+    }
+    const label n = threads_.record(stepTime);
+    if (n != maxThreads())
+    {
+        setMaxThreads(n);
+    }
+}
+
+
 void Foam::SPH::sphCloud::evolve(const scalar dt)
 {
     if (loopStartWallTime_ < 0)
     {
         loopStartWallTime_ = clock_.elapsedTime();
     }
+
+    // The step's wall time for the thread count (adaptiveThreads), without
+    // the exchanges of a parallel run (waits for the other processors)
+    const auto stepStart = std::chrono::steady_clock::now();
+    const scalar commStart = commTime_;
 
     // The state at the start of the step, restored if a check fails
     storeOldState();
@@ -717,6 +755,10 @@ void Foam::SPH::sphCloud::evolve(const scalar dt)
     {
         reorderStorage();
     }
+
+    const std::chrono::duration<double> stepTime =
+        std::chrono::steady_clock::now() - stepStart;
+    adaptThreads(stepTime.count() - (commTime_ - commStart));
 }
 
 
@@ -807,7 +849,8 @@ void Foam::SPH::sphCloud::summary() const
         << search_.skin() << " m)" << nl
         << "    OpenMP threads              "
         << (x_.size() >= ompMinParticles_ ? maxThreads() : 1)
-        << "  (ompMinParticles " << ompMinParticles_ << ")" << nl;
+        << "  (ompMinParticles " << ompMinParticles_ << "; threads "
+        << threads_.summary().c_str() << ")" << nl;
     if (Pstream::parRun())
     {
         Info<< "    processors                  " << Pstream::nProcs() << nl

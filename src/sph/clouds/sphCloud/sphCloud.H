@@ -42,6 +42,12 @@ Usage
                                     // (0: rebuilt at every evaluation)
     ompMinParticles 1000;           // fewer particles (fluid + wall) run
                                     // serial whatever OMP_NUM_THREADS
+    threads         adaptive;       // fixed: OMP_NUM_THREADS throughout;
+                                    // adaptive: fewer when they are faster
+                                    // (a busy machine), measured; or
+                                    // { type adaptive; windowSteps 16;
+                                    // windowTime 0.2; probeInterval 10; }
+                                    // (adaptiveThreads.H)
     reportInterval  1000;           // steps between progress lines
     reportWallTime  10;             // ... or wall seconds, what comes first
     cloudName       sphCloud;       // the cloud's name (registry, output files)
@@ -86,6 +92,9 @@ Usage
     only its chunk), with a barrier only where a loop reads what the one
     before wrote.  With fewer than ompMinParticles particles the region
     runs on one thread (threads do not pay for so little work per step).
+    The thread count of the steps is adaptive by default (adaptiveThreads:
+    each step's wall time is measured, and fewer threads are used while
+    they are faster, as on a machine where another program runs).
     The solver sets OMP_WAIT_POLICY PASSIVE unless the environment sets
     it (sphSedimentFoam.C).  Each particle's rates are summed by one
     thread in a fixed order: results do not depend on the thread count.
@@ -142,6 +151,7 @@ SourceFiles
 #include "HashTable.H"
 #include "DynamicList.H"
 #include "sphOpenMP.H"
+#include "adaptiveThreads.H"
 #include "sphPair.H"
 
 namespace Foam
@@ -226,6 +236,10 @@ protected:
         //- Smallest particle count (fluid + wall) run on more than one
         //  thread
         const label ompMinParticles_;
+
+        //- The thread count of the steps: adaptive or fixed
+        //  (adaptiveThreads.H)
+        adaptiveThreads threads_;
 
         //- Progress report interval, steps and wall seconds
         const label reportInterval_;
@@ -435,6 +449,10 @@ protected:
         //- The evaluation on the threads of its parallel region (every
         //  thread calls it): pressure, neighbour list, walls, rates
         void evaluate();
+
+        //- Give the wall time [s] of a step to the thread count's choice
+        //  and apply the count it gives (threaded steps only)
+        void adaptThreads(const scalar stepTime);
 
         //- Hydrostatic initial density, column by column
         void setHydrostaticDensity(const UList<labelVector>& ijk);
@@ -665,8 +683,8 @@ public:
         );
 
 
-    //- Destructor
-    virtual ~sphCloud() = default;
+    //- Destructor: the thread count back to OMP_NUM_THREADS
+    virtual ~sphCloud();
 
 
     // Member Functions
@@ -695,6 +713,7 @@ public:
             const equationOfState& eos() const { return *eos_; }
             const cellLinkedList& search() const noexcept { return search_; }
             label ompMinParticles() const noexcept { return ompMinParticles_; }
+            const adaptiveThreads& threads() const noexcept { return threads_; }
 
             const pointField& x() const noexcept { return x_; }
             const vectorField& u() const noexcept { return u_; }

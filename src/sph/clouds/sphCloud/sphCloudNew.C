@@ -20,7 +20,8 @@ void checkSphDict(const Foam::dictionary& dict)
     ({
         "FoamFile", "water", "equationOfState", "viscosity",
         "densityDiffusion", "wallBoundary", "drag", "sedimentStress",
-        "dilatancy", "turbulence", "turbulentDispersion", "particleShifting"
+        "dilatancy", "turbulence", "turbulentDispersion", "particleShifting",
+        "threads"
     });
     wordList phases(1, word("water"));
     if (dict.found("phases") && !dict.isDict("phases"))

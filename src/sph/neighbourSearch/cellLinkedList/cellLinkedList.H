@@ -171,6 +171,13 @@ public:
             minParallel_ = n;
         }
 
+        //- Prepare the team reduction of update() for a region of n
+        //  threads opened by the caller (outside it, before each region)
+        void setThreads(const label n)
+        {
+            maxReduction_.setThreads(n);
+        }
+
         //- Force a rebuild at the next update (the particles were
         //  renumbered: reordered, removed, a halo inserted)
         void invalidate() noexcept
