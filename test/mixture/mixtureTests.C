@@ -148,6 +148,46 @@ TEST_CASE("every time scheme settles at the drag model's settling velocity", "[m
 }
 
 
+TEST_CASE("implicit drag keeps the acoustic step, explicit drag's step follows the grains' relaxation time", "[mixture][physics][dragIntegration]")
+{
+    // The settling column (alpha^s 0.1, WenYu) to 0.01 s with fine grains.
+    // At these grain Reynolds numbers (< 1e-3) WenYu is Stokes drag, the
+    // relaxation time rho^s d^2/(18 rho^f nu) scales with d^2: explicit
+    // drag's stability limit takes 4x the steps when d halves.  The
+    // implicit exchange is unconditionally stable: its step is the
+    // acoustic one, the same for every d.
+    auto stepsTo = [](const scalar d, const word& integration)
+    {
+        SPHtest::testCase tc
+        (
+            "test/cases/settlingColumn", "dragSteps_" + integration
+        );
+        tc.setUniform("alpha.sediment", 0.1);
+        tc.setUniform("alpha.water", 0.9);
+        tc.sphProperties().set("drag", "WenYu");
+        tc.sphProperties().subDict("sediment").set("d", d);
+        tc.sphProperties().set("dragIntegration", integration);
+        autoPtr<SPH::sphCloud> cloud = tc.makeCloud();
+        tc.run(cloud.ref(), 0.01, [](const SPH::sphCloud&){});
+        return scalar(cloud->nSteps());
+    };
+    const scalar implicit50 = stepsTo(5e-5, "implicit");
+    const scalar implicit10 = stepsTo(1e-5, "implicit");
+    const scalar explicit20 = stepsTo(2e-5, "explicit");
+    const scalar explicit10 = stepsTo(1e-5, "explicit");
+    // WARN: the figures of doc/validation.md §2.3, read from the test log
+    WARN("steps to 0.01 s: implicit d 50/10 um " << implicit50 << " / "
+        << implicit10 << "; explicit d 20/10 um " << explicit20 << " / "
+        << explicit10 << " (ratio " << explicit10/explicit20 << ", d^2: 4)");
+    // the acoustic step moves only with the (tiny) settling speed
+    CHECK(std::abs(implicit10/implicit50 - 1) < 0.01);
+    // d^2 within 10 %: the steps counted include the acoustic ones of the
+    // start and a step rounded to reach 0.01 s
+    CHECK(std::abs(explicit10/explicit20/4 - 1) < 0.1);
+    CHECK(explicit10 > 4*implicit10);
+}
+
+
 TEST_CASE("sediment volume: paper form drifts, conservative form does not", "[mixture][conservation]")
 {
     // The conservative form with either pairwise flux (sedimentFlux:
@@ -183,9 +223,10 @@ TEST_CASE("sediment volume: paper form drifts, conservative form does not", "[mi
             const scalar drift =
                 (cloud.sedimentVolume() + cloud.clippedVolume() - v0)/v0;
             const scalar waterDrift = cloud.waterMass()/water0 - 1;
-            INFO(form << ": relative water mass drift " << waterDrift);
+            // WARN: the figures of doc/validation.md §2.2, read from the log
+            WARN(form << ": relative water mass drift " << waterDrift);
 
-            INFO(form << ": relative sediment volume drift " << drift
+            WARN(form << ": relative sediment volume drift " << drift
                 << " after 0.05 s (clipped " << cloud.clippedVolume()/v0 << ")");
             if (form != "paper")
             {
@@ -197,7 +238,6 @@ TEST_CASE("sediment volume: paper form drifts, conservative form does not", "[mi
             {
                 // Measured and reported, not bounded: eq. (18) is not
                 // antisymmetric.  It must still be a small drift.
-                WARN("paper form drift " << drift);
                 CHECK(std::abs(drift) < 0.05);
             }
         }
@@ -369,7 +409,8 @@ TEST_CASE("a packed bed under still water carries its submerged weight for 2 s",
     const scalar expected = -grad.second()*submerged;
     const scalar surfaceMove = bedSurface(cloud, alphaBed) - surface0;
 
-    INFO("dPs/dy " << grad.first() << " Pa/m, submerged weight " << expected
+    // WARN: the figures of doc/validation.md §2.4, read from the test log
+    WARN("dPs/dy " << grad.first() << " Pa/m, submerged weight " << expected
         << " Pa/m (ratio " << grad.first()/expected << "); surface moved "
         << surfaceMove << " m of " << depth << " m; max alpha " << maxAlpha);
     CHECK(std::abs(grad.first()/expected - 1) < 0.05);
@@ -1076,7 +1117,8 @@ TEST_CASE("turbulent dispersion spreads a sediment step as an error function", "
         const scalar exact = 0.5*alpha0*(1 + std::erf((y - y0)/(2*std::sqrt(D*t))));
         maxError = max(maxError, std::abs(cloud.alphaS()[i] - exact));
     }
-    INFO("largest |alpha - erf solution| " << maxError << " (alpha0 " << alpha0
+    // WARN: the figures of doc/validation.md §2.6, read from the test log
+    WARN("t " << t << " s: largest |alpha - erf solution| " << maxError << " (alpha0 " << alpha0
         << "); sediment volume drift " << cloud.sedimentVolume()/v0 - 1);
     CHECK(maxError < 0.05*alpha0);
     CHECK(std::abs(cloud.sedimentVolume()/v0 - 1) < 1e-10);
@@ -1172,10 +1214,19 @@ TEST_CASE("a term the scene does not name never runs: evaluation counters", "[mi
     // printed at the end of a run).  After a few steps every counted term
     // is one the scene lists, every listed term has run, and a term it
     // does not name has no count at all.
-    auto runAndCount = [](SPHtest::testCase& tc, const scalar endTime)
+    auto runAndCount = []
+    (
+        SPHtest::testCase& tc,
+        const scalar endTime,
+        double* fluidParticleSteps = nullptr
+    )
     {
         autoPtr<SPH::sphCloud> cloud = tc.makeCloud();
         tc.run(cloud.ref(), endTime, [](const SPH::sphCloud&){});
+        if (fluidParticleSteps)
+        {
+            *fluidParticleSteps = double(cloud->nFluid())*cloud->nSteps();
+        }
         const wordList terms(cloud->activeTerms());
         const HashTable<double>& counts = cloud->termEvaluations();
         std::string listed, counted;
@@ -1222,10 +1273,13 @@ TEST_CASE("a term the scene does not name never runs: evaluation counters", "[mi
         dictionary shifting;
         shifting.add("type", "Lind");
         tcOn.sphProperties().set("particleShifting", shifting);
-        const HashTable<double> on = runAndCount(tcOn, 0.002);
-        // one pass per step over every fluid particle
+        double fluidParticleSteps = 0;
+        const HashTable<double> on =
+            runAndCount(tcOn, 0.002, &fluidParticleSteps);
+        // one pass per step over every fluid particle, whatever the number
+        // of rate evaluations the time scheme takes per step
         CHECK(on.lookup("particleShifting(Lind)", 0) > 0);
-        CHECK(on.lookup("particleShifting(Lind)", 0) == on.lookup("pressure", 0)/2);
+        CHECK(on.lookup("particleShifting(Lind)", 0) == fluidParticleSteps);
     }
 
     SECTION("packed bed: contact stresses counted where grains touch")
