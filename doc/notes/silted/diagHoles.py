@@ -1,16 +1,17 @@
 #!/usr/bin/python3
-import json, os, sys
+import os, sys
 import numpy as np
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import vtpSeries
 from scipy.spatial import cKDTree
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "bin"))
+import sphParticleSeries  # the project's reader of VTK/sphCloud.vtp.series
 case = sys.argv[1]; dp = float(sys.argv[2]) if len(sys.argv) > 2 else 0.0125
-series = vtpSeries.series(case)
-def read(name):
-    return vtpSeries.read(case, name)
-d0 = read(series[0]["name"]); bedIds = set(d0["id"][d0["alpha.sediment"] > 0])
-for f in series[:9]:
-    t = float(f["time"]); d = read(f["name"])
+series = sphParticleSeries.entries(case)
+def read(path):
+    x, d = sphParticleSeries.read(path); d["x"] = x
+    return d
+d0 = read(series[0][1]); bedIds = set(d0["id"][d0["alpha.sediment"] > 0])
+for t, path in series[:9]:
+    d = read(path)
     X = d["x"][:, :2]; a = d["alpha.sediment"]
     isBed = np.array([i in bedIds for i in d["id"]])
     tree = cKDTree(X)

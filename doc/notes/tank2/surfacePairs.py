@@ -4,13 +4,14 @@ cubic spline's gradient peaks at 2h/3 = 0.8 dp for h = 1.2 dp: closer pairs
 repel less the closer they are) in the top 4 rows (y > H - 4 dp, H = 0.1 m)
 and below, the median nearest-neighbour distance, and the pairs' depth below
 the top particle and angle from the horizontal."""
-import sys
+import os, sys
 import numpy as np
-from vtpSeries import nearest
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "bin"))
+import sphParticleSeries  # the project's reader of VTK/sphCloud.vtp.series
 dp = float(sys.argv[1]); H = 0.1
 for arg in sys.argv[2:]:
     case, T = arg.rsplit(":", 1)
-    x, _ = nearest(case, float(T))
+    x = sphParticleSeries.nearest(case, float(T))[0][:, :2]
     d = np.linalg.norm(x[:, None, :] - x[None, :, :], axis=2); np.fill_diagonal(d, 1)
     nn = d.min(1)/dp; j = d.argmin(1)
     top = x[:, 1] > H - 4*dp

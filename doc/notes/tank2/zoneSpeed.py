@@ -4,16 +4,17 @@ sqrt(gH) (H = 0.1 m) between the written times T0 and T1 in four zones: the
 floor rows (y < 2.4 dp, the wall's support), the side-wall columns below the
 top 4 rows, the top 4 rows, the rest; -all also prints every time's fastest
 particle."""
-import sys, math
+import os, sys, math
 import numpy as np
-from vtpSeries import times, read
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "bin"))
+import sphParticleSeries  # the project's reader of VTK/sphCloud.vtp.series
 case, t0, t1 = sys.argv[1], float(sys.argv[2]), float(sys.argv[3])
 dp = float(sys.argv[4]) if len(sys.argv) > 4 and sys.argv[4] != "-all" else 0.0025
 H = L = 0.1; scale = 100/math.sqrt(9.81*H)
 zones = ["floor rows", "side walls", "top 4 rows", "rest"]; best = {z: (0, 0, None) for z in zones}
-for t, path in times(case):
+for t, path in sphParticleSeries.entries(case):
     if t < t0 - 1e-9 or t > t1 + 1e-9: continue
-    x, a = read(path); sp = scale*np.linalg.norm(a["U"], axis=1)
+    x, a = sphParticleSeries.read(path); x = x[:, :2]; sp = scale*np.linalg.norm(a["U"], axis=1)
     fl = x[:, 1] < 2.4*dp; tp = x[:, 1] > H - 4*dp
     sd = ((x[:, 0] < 2.4*dp) | (x[:, 0] > L - 2.4*dp)) & ~fl & ~tp
     for z, m in zip(zones, (fl, sd, tp, ~(fl | sd | tp))):
