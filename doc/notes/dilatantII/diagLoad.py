@@ -11,16 +11,17 @@ Usage: diagLoad.py CASE DP [X0 X1]   (the bed particles with X0 < x < X1
 only; rho^s 2500, rho^f 1000)"""
 import os, sys
 import numpy as np
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "silted"))
-import vtpSeries  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "bin"))
+import sphParticleSeries  # noqa: E402  (the project's reader of VTK/sphCloud.vtp.series)
 
 case, dp = sys.argv[1], float(sys.argv[2])
 rhoS, rhoF = 2500.0, 1000.0
 x0, x1 = (float(v) for v in sys.argv[3:5]) if len(sys.argv) > 4 else (-1e30, 1e30)
 g = 9.81
 print("# t nBed sum(Ps)/sum(overburden) sum(excess)/sum(overburden) fracPs0")
-for f in vtpSeries.series(case):
-    d = vtpSeries.read(case, f["name"])
+for time, path in sphParticleSeries.entries(case):
+    x, d = sphParticleSeries.read(path)
+    d["x"] = x
     x, a = d["x"], d["alpha.sediment"]
     top = x[:, 1].max() + 0.5*dp
     bed = np.where((a >= 0.3) & (x[:, 0] > x0) & (x[:, 0] < x1))[0]
@@ -36,5 +37,5 @@ for f in vtpSeries.series(case):
         over[k] = w[above].sum() + 0.5*a[i]*(rhoS - rhoF)*g*dp
     Ps = d["p.sediment"][bed]
     excess = d["p"][bed] - rhoF*g*(top - x[bed, 1])
-    print("%.3f %d %.3f %.3f %.3f" % (f["time"], len(bed), Ps.sum()/over.sum(),
+    print("%.3f %d %.3f %.3f %.3f" % (time, len(bed), Ps.sum()/over.sum(),
           excess.sum()/over.sum(), (Ps <= 0).mean()))

@@ -7,14 +7,15 @@ Usage: diagRows.py CASE TIME X0 X1 Y0 Y1 [alphaMin]
 (alphaMin: only particles with alpha.sediment above it; default -1, all)."""
 import os, sys
 import numpy as np
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "silted"))
-import vtpSeries  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "bin"))
+import sphParticleSeries  # noqa: E402  (the project's reader of VTK/sphCloud.vtp.series)
 
 case, t = sys.argv[1], float(sys.argv[2])
 x0, x1, y0, y1 = (float(v) for v in sys.argv[3:7])
 alphaMin = float(sys.argv[7]) if len(sys.argv) > 7 else -1
-f = [f for f in vtpSeries.series(case) if abs(f["time"] - t) < 1e-6][0]
-d = vtpSeries.read(case, f["name"])
+path = [p for tp, p in sphParticleSeries.entries(case) if abs(tp - t) < 1e-6][0]
+x, d = sphParticleSeries.read(path)
+d["x"] = x
 a, x = d["alpha.sediment"], d["x"]
 a0 = d.get("packing.sediment", np.zeros_like(a))
 m = np.where((x[:, 0] > x0) & (x[:, 0] < x1) & (x[:, 1] > y0) & (x[:, 1] < y1) & (a > alphaMin))[0]
