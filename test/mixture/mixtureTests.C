@@ -407,6 +407,77 @@ scalar meanContactPressure
 } // End anonymous namespace
 
 
+TEST_CASE("the acoustic step follows the mixture's fastest linear wave, not c0 + c_s", "[mixture][stepLimit]")
+{
+    // The packed bed of the test above (alpha^s 0.53-0.55 under its own
+    // weight, c0 = 10 sqrt(g H) = 8.9 m/s, the skeleton's wave speed c_s
+    // about 4.7 m/s at its foot).  Linearised about a particle's state,
+    // the drag-free modes (u^f, u^s) of the equations the cloud integrates
+    // (mixtureCloud.H: water mass and sediment volume of the particle, its
+    // water at rho^f = m^f/(DeltaV - s), eqs. 17 and 19) obey
+    //   c^2 (u^f, u^s) = M (u^f, u^s),
+    //   M = [c0^2, c0^2 a; r c0^2, r c0^2 a + c_s^2],
+    // a = alpha/(1 - alpha), r = rho^f/rho^s, c_s^2 = (dP^s/dalpha)/rho^s.
+    // The step after an evaluation must be CFL h/(c + |u|max), c the
+    // largest over the particles of M's largest eigenvalue's root (built
+    // here from the matrix, with the stress model made from the case's
+    // dictionary independently of the cloud).  Physics bounds: c at least
+    // max(c0, c_s), and at least the equilibrium speed of the mixture with
+    // u^f = u^s (the sub-characteristic condition); c0 + c_s, the bound
+    // before, overstates it here by more than 10 %.
+    SPHtest::testCase tc("test/cases/sedimentBed", "stepLimit");
+    autoPtr<SPH::sphCloud> cloudPtr = tc.makeCloud();
+    SPH::mixtureCloud& cloud = asMixture(cloudPtr.ref());
+    tc.run(cloud, 1e-6, [](const SPH::sphCloud&) {});
+
+    dictionary phases;
+    phases.add("sediment", tc.sphProperties().subDict("sediment"));
+    phases.add("water", tc.sphProperties().subDict("water"));
+    phases.add("sedimentStress", tc.sphProperties().subDict("sedimentStress"));
+    const SPH::phase sediment(phases, "sediment", SPH::phase::kind::dispersed);
+    const SPH::phase water(phases, "water", SPH::phase::kind::continuous);
+    autoPtr<SPH::sedimentStressModel> stress =
+        SPH::sedimentStressModel::New(phases, sediment, water);
+
+    const scalar c0 = cloud.eos().c0(), rhoS = sediment.rho();
+    scalar c = 0, csMax = 0, cLocked = 0, cSum = 0;
+    for (label i = 0; i < cloud.nFluid(); ++i)
+    {
+        const scalar alpha = cloud.alphaS()[i];
+        const scalar rhoF = cloud.rho()[i];
+        const scalar cs2 = stress->pressureModulus(alpha)/rhoS;
+        const scalar a = alpha/(1 - alpha), r = rhoF/rhoS;
+        const scalar M11 = sqr(c0), M12 = sqr(c0)*a;
+        const scalar M21 = r*sqr(c0), M22 = r*sqr(c0)*a + cs2;
+        const scalar tr = M11 + M22, det = M11*M22 - M12*M21;
+        c = max(c, std::sqrt(0.5*tr + std::sqrt(0.25*sqr(tr) - det)));
+        csMax = max(csMax, std::sqrt(cs2));
+        cSum = max(cSum, c0 + std::sqrt(cs2));
+        const scalar rhoM = alpha*rhoS + (1 - alpha)*rhoF;
+        cLocked = max
+        (
+            cLocked,
+            std::sqrt((sqr(c0)*rhoF/(1 - alpha) + alpha*rhoS*cs2)/rhoM)
+        );
+    }
+    const scalar CFL = tc.sphProperties().get<scalar>("CFL");
+    const scalar expected = CFL*cloud.h()/(c + cloud.maxSpeed());
+    const scalar dt = cloud.deltaT(GREAT);
+
+    INFO("c " << c << " m/s (c0 " << c0 << ", c_s " << csMax << ", c0 + c_s "
+        << cSum << ", locked " << cLocked << "); dt " << dt << " expected "
+        << expected << " (" << cloud.deltaTLimiter() << ")");
+    CHECK(cloud.deltaTLimiter() == "mixture acoustic");
+    // The closures are those of the step's evaluation, the state the
+    // end of the step: the bed barely moves in one step
+    CHECK(std::abs(dt/expected - 1) < 1e-3);
+    CHECK(c >= max(c0, csMax));
+    CHECK(c >= cLocked);
+    CHECK(csMax > 0.3*c0);      // a stiff skeleton: the case tests the sum
+    CHECK(cSum > 1.1*c);
+}
+
+
 TEST_CASE("a bed keeps its contact pressure when its pore water is decompressed (contactPacking referenceWater)", "[mixture][physics][bed][contactPacking]")
 {
     // The packed bed of the test above, settled for 0.02 s; then the

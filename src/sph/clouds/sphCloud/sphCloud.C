@@ -634,7 +634,7 @@ Foam::scalar Foam::SPH::sphCloud::deltaT(const scalar maxDeltaT)
     // The largest speeds and acceleration over all processors
     List<scalar> maxima(3);
     maxima[0] = maxSpeed();
-    maxima[1] = extraWaveSpeed();
+    maxima[1] = soundSpeed();
     maxima[2] = maxAcceleration_;
     if (Pstream::parRun())
     {
@@ -645,7 +645,7 @@ Foam::scalar Foam::SPH::sphCloud::deltaT(const scalar maxDeltaT)
     }
 
     const scalar dtAcoustic =
-        CFL_*h_/(eos_->c0() + maxima[0] + maxima[1]);
+        CFL_*h_/(maxima[1] + maxima[0]);
     const scalar dtForce = 0.25*sqrt(h_/max(maxima[2], VSMALL));
     const scalar nuMax = viscosity_->nuMax();
     const scalar dtViscous = nuMax > VSMALL ? 0.125*sqr(h_)/nuMax : GREAT;

@@ -407,11 +407,13 @@ protected:
         //- Seed the particles from the mesh and the seeding field
         void seedParticles();
 
-        //- Wave speed to add to c0 + |u| in the acoustic limit (e.g. the
-        //  sediment skeleton's stress waves)
-        virtual scalar extraWaveSpeed() const
+        //- The largest speed c of the pressure waves relative to the
+        //  particles, the acoustic limit dt <= CFL h/(c + |u|max): the
+        //  water's c0 (a derived cloud with other waves returns the
+        //  fastest of its coupled system, e.g. mixtureCloud::soundSpeed)
+        virtual scalar soundSpeed() const
         {
-            return 0;
+            return eos_->c0();
         }
 
         //- The name of a term in activeTerms and termEvaluations, e.g.

@@ -119,7 +119,7 @@ Foam::SPH::mixtureCloud::mixtureCloud
     ),
     residualAlpha_(1e-6),
     clippedVolume_(0),
-    maxStressWaveSpeed_(0),
+    maxSoundSpeed_(0),
     maxNuS_(0),
     maxDragRate_(0),
     closures0_(scalar(0))
@@ -460,16 +460,19 @@ void Foam::SPH::mixtureCloud::updateClosures()
     // loop shared out, each thread's largest values reduced at the end
     kernelPairs& pairs = kernelScratch();
 
-    // Fluid: volume, normal stress, drag; shear rate for mu^s
-    scalar maxWave2 = 0, maxNu = 0, maxLambda = 0;
+    // Fluid: volume, normal stress, drag, the fastest acoustic mode; shear
+    // rate for mu^s
+    scalar maxSound2 = 0, maxNu = 0, maxLambda = 0;
     label nContact = 0;
+    const scalar c0Sqr = sqr(eos_->c0());
 
     #pragma omp for schedule(dynamic, sphChunk)
     for (label a = 0; a < nFluid_; ++a)
     {
         V_[a] = volume(a);
         const scalar alpha = alphaS_[a];
-        Ps_[a] = stress_->active() ? stress_->pressure(contactPacking(a)) : 0;
+        const scalar packing = stress_->active() ? contactPacking(a) : 0;
+        Ps_[a] = stress_->active() ? stress_->pressure(packing) : 0;
 
         const scalar magUr = mag(u_[a] - Us_[a]);
         beta_[a] = drag_->K(alpha, magUr);
@@ -479,11 +482,10 @@ void Foam::SPH::mixtureCloud::updateClosures()
             beta_[a]/(alphaF*rho_[a]) + beta_[a]/(max(alpha, residualAlpha_)*rhoS);
         maxLambda = max(maxLambda, lambda);
 
-        if (stress_->active())
-        {
-            maxWave2 =
-                max(maxWave2, stress_->pressureModulus(contactPacking(a))/rhoS);
-        }
+        const scalar csSqr =
+            stress_->active() ? stress_->pressureModulus(packing)/rhoS : 0;
+        maxSound2 =
+            max(maxSound2, fastWaveSpeedSqr(c0Sqr, csSqr, alpha, rho_[a]/rhoS));
     }
 
     // Walls: water volume, extrapolated sediment state
@@ -568,13 +570,13 @@ void Foam::SPH::mixtureCloud::updateClosures()
         }
     }
 
-    maxWave2 = maxReduction_.reduce(maxWave2, maxOp<scalar>());
+    maxSound2 = maxReduction_.reduce(maxSound2, maxOp<scalar>());
     maxNu = maxReduction_.reduce(maxNu, maxOp<scalar>());
     maxLambda = maxReduction_.reduce(maxLambda, maxOp<scalar>());
     nContact = countReduction_.reduce(nContact, plusOp<label>());
     #pragma omp master
     {
-        maxStressWaveSpeed_ = sqrt(maxWave2);
+        maxSoundSpeed_ = sqrt(maxSound2);
         maxNuS_ = maxNu;
         maxDragRate_ = maxLambda;
     }
@@ -991,9 +993,11 @@ void Foam::SPH::mixtureCloud::collectOutputFields
 }
 
 
-Foam::scalar Foam::SPH::mixtureCloud::extraWaveSpeed() const
+Foam::scalar Foam::SPH::mixtureCloud::soundSpeed() const
 {
-    return maxStressWaveSpeed_;
+    // Before the first evaluation (maxSoundSpeed_ 0) the water's c0, below
+    // which the mixture's fastest mode never lies
+    return max(sphCloud::soundSpeed(), maxSoundSpeed_);
 }
 
 
@@ -1090,7 +1094,7 @@ void Foam::SPH::mixtureCloud::storeOldState()
     {
         packing0_ = packing_;
     }
-    closures0_ = {maxStressWaveSpeed_, maxNuS_, maxDragRate_};
+    closures0_ = {maxSoundSpeed_, maxNuS_, maxDragRate_};
 }
 
 
@@ -1178,9 +1182,9 @@ Foam::scalar Foam::SPH::mixtureCloud::deltaT(const scalar maxDeltaT)
     scalar dt = singlePhaseCloud::deltaT(maxDeltaT);
     if (!hasSediment()) return dt;
 
-    if (deltaTLimiter_ == "acoustic" && maxStressWaveSpeed_ > maxSpeed())
+    if (deltaTLimiter_ == "acoustic" && maxSoundSpeed_ > eos_->c0())
     {
-        deltaTLimiter_ = "acoustic+sediment stress";
+        deltaTLimiter_ = "mixture acoustic";
     }
     // The sediment viscosity is implicit with implicit drag integration
     if

@@ -173,6 +173,42 @@ Description
     hold the grains (dilatancyModel.H, PailhaPouliquen.H).  Without a
     dilatancy none of this is allocated or evaluated.
 
+    Acoustic step limit (soundSpeed; doc/notes/steplimit.md): dt <= CFL
+    h/(c + |u|max), c the fastest linear wave of the equations above as the
+    cloud integrates them.  Linearised about a uniform state at rest
+    (alpha^s = alpha, water density rho^f, dP/drho^f = c0^2, K = dP^s/dalpha^s)
+    without the drag, the water mass m^f and the sediment volume s of the
+    conservative form (rho^f = m^f/(DeltaV - s)) and eqs. (17), (19) give
+    for one Fourier mode c^2 (u^f, u^s) = M (u^f, u^s),
+        M = | c0^2    c0^2 a              |   a = alpha/(1 - alpha),
+            | r c0^2  r c0^2 a + c_s^2    |   r = rho^f/rho^s,
+                                              c_s^2 = K/rho^s,
+    whose larger eigenvalue, with T = c0^2 (1 + r a) + c_s^2,
+        c^2 = T/2 + sqrt(T^2/4 - c0^2 c_s^2),
+    is the particle's speed; the largest over the fluid particles is used.
+    Both phases' pressure gradients are the same pair sum
+    sum_b V_b (P_a + P_b) gradW, and the water's continuity sum and the
+    sediment flux divergence the same symbol, so the discrete modes are
+    those of M times the SPH operators' symbol: the bound holds for the
+    discretisation as for the continuum.  c lies between max(c0, c_s)
+    (alpha -> 0: the two waves decouple) and sqrt(c0^2 (1 + r a) + c_s^2):
+    the pore water, 1 - alpha of the volume, is compressed also by the
+    grains that enter it, which stiffens it by 1 + r a (1.22 for sand at
+    alpha 0.55, with or without contact stress).  The sum c0 + c_s (the
+    limit before) overstates c where the skeleton is stiff and understates
+    it in loose sediment; sqrt(c0^2 + c_s^2) (parallel stiffnesses) misses
+    the factor 1 + r a: for the side-by-side's bed (alpha 0.55, c0 9.9,
+    c_s 4.7 m/s) the three give 14.6, 12.4 and 11.0 m/s, and with the
+    last the bed's modes would grow per step 1.7 times as fast as the
+    water's at the same CFL.  The drag couples u^f and u^s: with infinite
+    drag (u^f = u^s) c^2 = (c0^2 rho^f/(1 - alpha) + alpha rho^s c_s^2)/
+    (alpha rho^s + (1 - alpha) rho^f), never above the drag-free c
+    (sub-characteristic), and the leapfrog's growth per step with the
+    implicit drag of any strength stays at or below the water's at the
+    same CFL (doc/notes/steplimit/modes.py).  Simplifications: c0 is the
+    water's reference sound speed (Tait's slope at rho0, as in the
+    single-phase limit); |u|max is the water velocity's.
+
     A scene without a sediment phase (phases (water);) allocates none of
     the sediment fields and runs exactly the single-phase engine.
 
@@ -342,11 +378,12 @@ private:
 
         //- Diagnostics
         scalar clippedVolume_;
-        scalar maxStressWaveSpeed_;
+        //- The fastest acoustic mode over the fluid particles (soundSpeed)
+        scalar maxSoundSpeed_;
         scalar maxNuS_;
         scalar maxDragRate_;
 
-        //- maxStressWaveSpeed_, maxNuS_, maxDragRate_ at the start of the
+        //- maxSoundSpeed_, maxNuS_, maxDragRate_ at the start of the
         //  step (restored with the state after a failed check)
         FixedList<scalar, 3> closures0_;
 
@@ -406,6 +443,23 @@ private:
             return alphaRef*q/(1 - alphaRef + alphaRef*q);
         }
 
+        //- The square of the fastest linear wave speed of a uniform
+        //  mixture state without drag (Description: acoustic step limit):
+        //  the larger root of c^4 - T c^2 + c0^2 c_s^2 = 0,
+        //  T = c0^2 (1 + r alpha/(1 - alpha)) + c_s^2, r = rho^f/rho^s
+        static scalar fastWaveSpeedSqr
+        (
+            const scalar c0Sqr,
+            const scalar csSqr,
+            const scalar alpha,
+            const scalar r
+        )
+        {
+            const scalar halfT =
+                0.5*(c0Sqr*(1 + r*alpha/(1 - alpha)) + csSqr);
+            return halfT + sqrt(max(halfT*halfT - c0Sqr*csSqr, scalar(0)));
+        }
+
         //- DeltaV of particle i: eq. (12) (paper form), or the volume of
         //  its sediment plus its water, s + m^f/rho^f (conservative form)
         scalar volume(const label i) const;
@@ -463,7 +517,9 @@ protected:
         virtual void reorderFluid(const labelList& newToOld);
         virtual void compactFluid(const boolList& keep);
         virtual void collectOutputFields(particleWriter::fields& f) const;
-        virtual scalar extraWaveSpeed() const;
+        //- The fastest acoustic mode of the water and the grain skeleton
+        //  over the fluid particles (at least c0; Description)
+        virtual scalar soundSpeed() const;
 
         //- Particle shifting (mixtureCloudShifting.C): u^f, u^s and rho^f
         //  first-order Taylor corrected; the particle keeps its sediment

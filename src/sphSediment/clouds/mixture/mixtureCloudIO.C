@@ -10,7 +10,9 @@ Description
     output of the restart time), V0 and, with sedimentConservation
     conservative, sedimentVolume; with a dilatancy, packing.<sediment>
     (the structural packing alpha_0); scalars clippedVolume and the closure
-    limits of the next step (maxStressWaveSpeed, maxNuS, maxDragRate).
+    limits of the next step (maxSoundSpeed, maxNuS, maxDragRate; a state
+    written with maxStressWaveSpeed instead is read with the mixture speed's
+    upper bound).
 
 \*---------------------------------------------------------------------------*/
 
@@ -91,7 +93,26 @@ void Foam::SPH::mixtureCloud::readSedimentState()
     }
 
     clippedVolume_ = restartState_.get<scalar>("clippedVolume");
-    maxStressWaveSpeed_ = restartState_.get<scalar>("maxStressWaveSpeed");
+    if (restartState_.found("maxSoundSpeed"))
+    {
+        maxSoundSpeed_ = restartState_.get<scalar>("maxSoundSpeed");
+    }
+    else
+    {
+        // A state written before the mixture's sound speed (with the
+        // skeleton's c_s only): the upper bound of the mixture's speed,
+        // sqrt(c0^2 (1 + r a) + c_s^2) at alphaMax, for the first step
+        const scalar c0 = eos_->c0();
+        const scalar cs = restartState_.get<scalar>("maxStressWaveSpeed");
+        const scalar aMax = sediment_->alphaMax();
+        maxSoundSpeed_ = sqrt
+        (
+            sqr(c0)*(1 + eos_->rho0()/sediment_->rho()*aMax/(1 - aMax))
+          + sqr(cs)
+        );
+        Info<< "    restart state without maxSoundSpeed: first step with the"
+            << " bound " << maxSoundSpeed_ << " m/s" << nl;
+    }
     maxNuS_ = restartState_.get<scalar>("maxNuS");
     maxDragRate_ = restartState_.get<scalar>("maxDragRate");
 
@@ -150,7 +171,7 @@ void Foam::SPH::mixtureCloud::restoreOldState()
     {
         packing_ = packing0_;
     }
-    maxStressWaveSpeed_ = closures0_[0];
+    maxSoundSpeed_ = closures0_[0];
     maxNuS_ = closures0_[1];
     maxDragRate_ = closures0_[2];
 }
@@ -212,7 +233,7 @@ void Foam::SPH::mixtureCloud::writeStateFields
     }
 
     state.add("clippedVolume", clippedVolume_);
-    state.add("maxStressWaveSpeed", maxStressWaveSpeed_);
+    state.add("maxSoundSpeed", maxSoundSpeed_);
     state.add("maxNuS", maxNuS_);
     state.add("maxDragRate", maxDragRate_);
 }
