@@ -428,7 +428,8 @@ TEST_CASE("the acoustic step follows the mixture's fastest linear wave, not c0 +
     SPHtest::testCase tc("test/cases/sedimentBed", "stepLimit");
     autoPtr<SPH::sphCloud> cloudPtr = tc.makeCloud();
     SPH::mixtureCloud& cloud = asMixture(cloudPtr.ref());
-    tc.run(cloud, 1e-6, [](const SPH::sphCloud&) {});
+    // One step: its evaluation sets the closures of the next step's bound
+    SPH::solveStep(tc.runTime(), cloud, GREAT);
 
     dictionary phases;
     phases.add("sediment", tc.sphProperties().subDict("sediment"));

@@ -6,7 +6,8 @@
 # sphProperties entries (foamDictionary paths).  The single-phase twin
 # (the same particles as water only):
 #   cg.sh single 2e-3 cloudType=singlePhase 'seedFields=(alpha.water alpha.sediment)'
-# Prints Ir total, steps and Ir per step.
+# Prints Ir total, steps and Ir per step.  CGOPTS: more valgrind options
+# (e.g. --dump-instr=yes --dump-line=yes with a -g build, for lines).
 # Usage: cg.sh NAME [ENDTIME] [key=value ...]
 set -e
 top=$(cd "$(dirname "$0")/../../.." && pwd)
@@ -20,6 +21,9 @@ c=$dir/sph
 set +e; source "$top/etc/bashrc"; set -e
 foamDictionary -entry endTime -set "$endTime" $c/system/controlDict > /dev/null
 foamDictionary -entry functions -remove $c/system/controlDict > /dev/null
+# WRITE=1: one write, at the end (its restart state, binary: the bitwise
+# comparison; the write is inside the collected time loop)
+[ -n "$WRITE" ] && foamDictionary -entry writeInterval -set "$endTime" $c/system/controlDict > /dev/null
 for kv in "$@"; do
     foamDictionary -entry "${kv%%=*}" -set "${kv#*=}" $c/constant/sphProperties > /dev/null
 done
@@ -27,7 +31,7 @@ cp -r $c/0.orig $c/0
 blockMesh -case $c > $c/log.blockMesh 2>&1
 setFields -case $c > $c/log.setFields 2>&1
 echo "load before: $(cut -d' ' -f1-3 /proc/loadavg)"
-OMP_NUM_THREADS=1 valgrind --tool=callgrind \
+OMP_NUM_THREADS=1 valgrind --tool=callgrind $CGOPTS \
     --toggle-collect='Foam::SPH::sphCloud::evolve(double)' \
     --callgrind-out-file=$c/callgrind.out \
     sphSedimentFoam -case $c > $c/log.sphSedimentFoam 2>&1

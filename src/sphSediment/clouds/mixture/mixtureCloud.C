@@ -644,15 +644,16 @@ Foam::scalar Foam::SPH::mixtureCloud::skeletonShearRate(const label a) const
 }
 
 
+inline __attribute__((always_inline))
 Foam::scalar Foam::SPH::mixtureCloud::pairSedimentFlux
 (
     const label a,
     const label b,
+    const scalar qa,
     const vector& gradW
 ) const
 {
     const scalar alphaB = alphaS_[b];
-    const scalar qa = (Us_[a] - u_[a]) & gradW;
     const scalar qb = (Us_[b] - u_[b]) & gradW;
 
     if (sedimentFlux_ == sedimentFluxType::meanDrift)
@@ -681,19 +682,53 @@ Foam::scalar Foam::SPH::mixtureCloud::pairSedimentFlux
 
 void Foam::SPH::mixtureCloud::mixtureRates(const label a)
 {
-    const scalar rhoS = sediment_->rho();
-    const scalar eta2 = 0.01*h_*h_;
     // Contact stresses act on the sediment of a only where its grains touch
     // (alpha^s >= alphaMinFriction, where the compaction law starts): a
     // clear-water particle next to the bed feels no push from it
     const bool stress =
         stress_->active() && alphaS_[a] >= stress_->alphaMinFriction();
-    const bool conservative = conservation_ == conservationType::conservative;
-    const bool disperse = dispersion_->active();
+    if
+    (
+        conservation_ == conservationType::conservative
+     && !dispersion_->active()
+    )
+    {
+        if (stress)
+        {
+            mixtureRatesWith<true, true>(a);
+        }
+        else
+        {
+            mixtureRatesWith<true, false>(a);
+        }
+    }
+    else
+    {
+        mixtureRatesWith<false, false>(a);
+    }
+}
+
+
+template<bool Fast, bool Stress>
+void Foam::SPH::mixtureCloud::mixtureRatesWith(const label a)
+{
+    const scalar rhoS = sediment_->rho();
+    const scalar eta2 = 0.01*h_*h_;
+    const bool stress =
+        Fast
+      ? Stress
+      : stress_->active() && alphaS_[a] >= stress_->alphaMinFriction();
+    const bool conservative =
+        Fast || conservation_ == conservationType::conservative;
+    const bool disperse = !Fast && dispersion_->active();
     const scalar Da = disperse ? dispersion_->diffusivity(nut_[a]) : 0;
 
     const scalar alphaA = alphaS_[a];
-    const vector slipA = u_[a] - Us_[a];       // u^f - u^s
+    const vector& usA = Us_[a];
+    const vector slipA = u_[a] - usA;          // u^f - u^s
+    // The harmonic-mean shear of a pair vanishes where either mu^s is 0
+    // (an exact zero added to the sums: skipped, bitwise the same)
+    const bool shearA = stress && muS_[a] != 0;
 
     scalar alphaDivUs = 0, alphaAdvection = 0, sedFlux = 0;
     // Turbulent dispersion: div(D_t grad alpha^s), the SPH Laplacian
@@ -720,11 +755,12 @@ void Foam::SPH::mixtureCloud::mixtureRates(const label a)
     ) __attribute__((always_inline))
     {
         const vector usB = bIsWall ? vector::zero : Us_[b];
-        usAdvection += (Vb*(slipA & gradW))*(Us_[a] - usB);
+        const scalar slipDotGradW = slipA & gradW;
+        usAdvection += (Vb*slipDotGradW)*(usA - usB);
 
         if (!conservative)
         {
-            alphaDivUs += Vb*((Us_[a] - usB) & gradW);
+            alphaDivUs += Vb*((usA - usB) & gradW);
             alphaAdvection += Vb*(alphaA - alphaS_[b])*(slipA & gradW);
         }
         if (disperse && !bIsWall)
@@ -739,7 +775,9 @@ void Foam::SPH::mixtureCloud::mixtureRates(const label a)
         // 0 (either form): not evaluated, sedFlux unchanged bitwise
         if (conservative && !bIsWall && (alphaA != 0 || alphaS_[b] != 0))
         {
-            sedFlux += Vb*2*pairSedimentFlux(a, b, gradW);
+            // w_a.gradW = -(u^f_a - u^s_a).gradW: the negated dot product,
+            // exactly (IEEE negation commutes with the rounding)
+            sedFlux += Vb*2*pairSedimentFlux(a, b, -slipDotGradW, gradW);
         }
 
         if (stress)
@@ -751,7 +789,7 @@ void Foam::SPH::mixtureCloud::mixtureRates(const label a)
             sedimentPressure -= (Vb*(Ps_[a] + Ps_[b]))*gradW;
 
             const scalar muSum = muS_[a] + muS_[b];
-            if (muSum > VSMALL)
+            if (shearA && muS_[b] != 0 && muSum > VSMALL)
             {
                 // Harmonic mean: no stress from a clear-water neighbour
                 const scalar muAB = 2*muS_[a]*muS_[b]/muSum;

@@ -465,11 +465,13 @@ private:
         scalar volume(const label i) const;
 
         //- Conservative form: the sediment flux alpha^s w.gradW from a to b
-        //  (w = u^s - u^f) of the pair, antisymmetric in (a, b)
-        scalar pairSedimentFlux
+        //  (w = u^s - u^f) of the pair, antisymmetric in (a, b); qa =
+        //  w_a.gradW, which the pair loop has already (inlined there)
+        inline scalar pairSedimentFlux
         (
             const label a,
             const label b,
+            const scalar qa,
             const vector& gradW
         ) const;
 
@@ -491,8 +493,18 @@ private:
         //  grains touch (and the walls) only, first-order corrected
         scalar skeletonShearRate(const label a) const;
 
-        //- Rates of fluid particle a with sediment
+        //- Rates of fluid particle a with sediment: mixtureRatesWith for
+        //  the scene's and the particle's terms
         void mixtureRates(const label a);
+
+        //- The rates with the pair loop compiled for the terms: Fast, the
+        //  conservative form without turbulent dispersion, with (Stress)
+        //  or without the contact stress terms of a; otherwise every term
+        //  chosen at run time (Stress unused).  The same operations in the
+        //  same order either way (bitwise equal); the compiled-out terms'
+        //  sums no longer crowd the pair loop's registers
+        template<bool Fast, bool Stress>
+        void mixtureRatesWith(const label a);
 
         //- Advance u^f, u^s through the drag exchange from their start
         //  values
