@@ -178,8 +178,9 @@ Description
     cloud integrates them.  Linearised about a uniform state at rest
     (alpha^s = alpha, water density rho^f, dP/drho^f = c0^2, K = dP^s/dalpha^s)
     without the drag, the water mass m^f and the sediment volume s of the
-    conservative form (rho^f = m^f/(DeltaV - s)) and eqs. (17), (19) give
-    for one Fourier mode c^2 (u^f, u^s) = M (u^f, u^s),
+    conservative form (rho^f = m^f/(DeltaV - s); the paper form's eqs. 16
+    and 18 linearise to the same) and eqs. (17), (19) give for one Fourier
+    mode c^2 (u^f, u^s) = M (u^f, u^s),
         M = | c0^2    c0^2 a              |   a = alpha/(1 - alpha),
             | r c0^2  r c0^2 a + c_s^2    |   r = rho^f/rho^s,
                                               c_s^2 = K/rho^s,
