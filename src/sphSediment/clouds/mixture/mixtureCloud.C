@@ -119,7 +119,7 @@ Foam::SPH::mixtureCloud::mixtureCloud
     ),
     residualAlpha_(1e-6),
     clippedVolume_(0),
-    maxStressWaveSpeed_(0),
+    maxSoundSpeed_(0),
     maxNuS_(0),
     maxDragRate_(0),
     closures0_(scalar(0))
@@ -460,16 +460,19 @@ void Foam::SPH::mixtureCloud::updateClosures()
     // loop shared out, each thread's largest values reduced at the end
     kernelPairs& pairs = kernelScratch();
 
-    // Fluid: volume, normal stress, drag; shear rate for mu^s
-    scalar maxWave2 = 0, maxNu = 0, maxLambda = 0;
+    // Fluid: volume, normal stress, drag, the fastest acoustic mode; shear
+    // rate for mu^s
+    scalar maxSound2 = 0, maxNu = 0, maxLambda = 0;
     label nContact = 0;
+    const scalar c0Sqr = sqr(eos_->c0());
 
     #pragma omp for schedule(dynamic, sphChunk)
     for (label a = 0; a < nFluid_; ++a)
     {
         V_[a] = volume(a);
         const scalar alpha = alphaS_[a];
-        Ps_[a] = stress_->active() ? stress_->pressure(contactPacking(a)) : 0;
+        const scalar packing = stress_->active() ? contactPacking(a) : 0;
+        Ps_[a] = stress_->active() ? stress_->pressure(packing) : 0;
 
         const scalar magUr = mag(u_[a] - Us_[a]);
         beta_[a] = drag_->K(alpha, magUr);
@@ -479,11 +482,10 @@ void Foam::SPH::mixtureCloud::updateClosures()
             beta_[a]/(alphaF*rho_[a]) + beta_[a]/(max(alpha, residualAlpha_)*rhoS);
         maxLambda = max(maxLambda, lambda);
 
-        if (stress_->active())
-        {
-            maxWave2 =
-                max(maxWave2, stress_->pressureModulus(contactPacking(a))/rhoS);
-        }
+        const scalar csSqr =
+            stress_->active() ? stress_->pressureModulus(packing)/rhoS : 0;
+        maxSound2 =
+            max(maxSound2, fastWaveSpeedSqr(c0Sqr, csSqr, alpha, rho_[a]/rhoS));
     }
 
     // Walls: water volume, extrapolated sediment state
@@ -568,13 +570,13 @@ void Foam::SPH::mixtureCloud::updateClosures()
         }
     }
 
-    maxWave2 = maxReduction_.reduce(maxWave2, maxOp<scalar>());
+    maxSound2 = maxReduction_.reduce(maxSound2, maxOp<scalar>());
     maxNu = maxReduction_.reduce(maxNu, maxOp<scalar>());
     maxLambda = maxReduction_.reduce(maxLambda, maxOp<scalar>());
     nContact = countReduction_.reduce(nContact, plusOp<label>());
     #pragma omp master
     {
-        maxStressWaveSpeed_ = sqrt(maxWave2);
+        maxSoundSpeed_ = sqrt(maxSound2);
         maxNuS_ = maxNu;
         maxDragRate_ = maxLambda;
     }
@@ -642,15 +644,16 @@ Foam::scalar Foam::SPH::mixtureCloud::skeletonShearRate(const label a) const
 }
 
 
+inline __attribute__((always_inline))
 Foam::scalar Foam::SPH::mixtureCloud::pairSedimentFlux
 (
     const label a,
     const label b,
+    const scalar qa,
     const vector& gradW
 ) const
 {
     const scalar alphaB = alphaS_[b];
-    const scalar qa = (Us_[a] - u_[a]) & gradW;
     const scalar qb = (Us_[b] - u_[b]) & gradW;
 
     if (sedimentFlux_ == sedimentFluxType::meanDrift)
@@ -679,19 +682,53 @@ Foam::scalar Foam::SPH::mixtureCloud::pairSedimentFlux
 
 void Foam::SPH::mixtureCloud::mixtureRates(const label a)
 {
-    const scalar rhoS = sediment_->rho();
-    const scalar eta2 = 0.01*h_*h_;
     // Contact stresses act on the sediment of a only where its grains touch
     // (alpha^s >= alphaMinFriction, where the compaction law starts): a
     // clear-water particle next to the bed feels no push from it
     const bool stress =
         stress_->active() && alphaS_[a] >= stress_->alphaMinFriction();
-    const bool conservative = conservation_ == conservationType::conservative;
-    const bool disperse = dispersion_->active();
+    if
+    (
+        conservation_ == conservationType::conservative
+     && !dispersion_->active()
+    )
+    {
+        if (stress)
+        {
+            mixtureRatesWith<true, true>(a);
+        }
+        else
+        {
+            mixtureRatesWith<true, false>(a);
+        }
+    }
+    else
+    {
+        mixtureRatesWith<false, false>(a);
+    }
+}
+
+
+template<bool Fast, bool Stress>
+void Foam::SPH::mixtureCloud::mixtureRatesWith(const label a)
+{
+    const scalar rhoS = sediment_->rho();
+    const scalar eta2 = 0.01*h_*h_;
+    const bool stress =
+        Fast
+      ? Stress
+      : stress_->active() && alphaS_[a] >= stress_->alphaMinFriction();
+    const bool conservative =
+        Fast || conservation_ == conservationType::conservative;
+    const bool disperse = !Fast && dispersion_->active();
     const scalar Da = disperse ? dispersion_->diffusivity(nut_[a]) : 0;
 
     const scalar alphaA = alphaS_[a];
-    const vector slipA = u_[a] - Us_[a];       // u^f - u^s
+    const vector& usA = Us_[a];
+    const vector slipA = u_[a] - usA;          // u^f - u^s
+    // The harmonic-mean shear of a pair vanishes where either mu^s is 0
+    // (an exact zero added to the sums: skipped, bitwise the same)
+    const bool shearA = stress && muS_[a] != 0;
 
     scalar alphaDivUs = 0, alphaAdvection = 0, sedFlux = 0;
     // Turbulent dispersion: div(D_t grad alpha^s), the SPH Laplacian
@@ -718,11 +755,12 @@ void Foam::SPH::mixtureCloud::mixtureRates(const label a)
     ) __attribute__((always_inline))
     {
         const vector usB = bIsWall ? vector::zero : Us_[b];
-        usAdvection += (Vb*(slipA & gradW))*(Us_[a] - usB);
+        const scalar slipDotGradW = slipA & gradW;
+        usAdvection += (Vb*slipDotGradW)*(usA - usB);
 
         if (!conservative)
         {
-            alphaDivUs += Vb*((Us_[a] - usB) & gradW);
+            alphaDivUs += Vb*((usA - usB) & gradW);
             alphaAdvection += Vb*(alphaA - alphaS_[b])*(slipA & gradW);
         }
         if (disperse && !bIsWall)
@@ -737,7 +775,9 @@ void Foam::SPH::mixtureCloud::mixtureRates(const label a)
         // 0 (either form): not evaluated, sedFlux unchanged bitwise
         if (conservative && !bIsWall && (alphaA != 0 || alphaS_[b] != 0))
         {
-            sedFlux += Vb*2*pairSedimentFlux(a, b, gradW);
+            // w_a.gradW = -(u^f_a - u^s_a).gradW: the negated dot product,
+            // exactly (IEEE negation commutes with the rounding)
+            sedFlux += Vb*2*pairSedimentFlux(a, b, -slipDotGradW, gradW);
         }
 
         if (stress)
@@ -749,7 +789,7 @@ void Foam::SPH::mixtureCloud::mixtureRates(const label a)
             sedimentPressure -= (Vb*(Ps_[a] + Ps_[b]))*gradW;
 
             const scalar muSum = muS_[a] + muS_[b];
-            if (muSum > VSMALL)
+            if (shearA && muS_[b] != 0 && muSum > VSMALL)
             {
                 // Harmonic mean: no stress from a clear-water neighbour
                 const scalar muAB = 2*muS_[a]*muS_[b]/muSum;
@@ -991,9 +1031,11 @@ void Foam::SPH::mixtureCloud::collectOutputFields
 }
 
 
-Foam::scalar Foam::SPH::mixtureCloud::extraWaveSpeed() const
+Foam::scalar Foam::SPH::mixtureCloud::soundSpeed() const
 {
-    return maxStressWaveSpeed_;
+    // Before the first evaluation (maxSoundSpeed_ 0) the water's c0, below
+    // which the mixture's fastest mode never lies
+    return max(sphCloud::soundSpeed(), maxSoundSpeed_);
 }
 
 
@@ -1090,7 +1132,7 @@ void Foam::SPH::mixtureCloud::storeOldState()
     {
         packing0_ = packing_;
     }
-    closures0_ = {maxStressWaveSpeed_, maxNuS_, maxDragRate_};
+    closures0_ = {maxSoundSpeed_, maxNuS_, maxDragRate_};
 }
 
 
@@ -1178,9 +1220,9 @@ Foam::scalar Foam::SPH::mixtureCloud::deltaT(const scalar maxDeltaT)
     scalar dt = singlePhaseCloud::deltaT(maxDeltaT);
     if (!hasSediment()) return dt;
 
-    if (deltaTLimiter_ == "acoustic" && maxStressWaveSpeed_ > maxSpeed())
+    if (deltaTLimiter_ == "acoustic" && maxSoundSpeed_ > eos_->c0())
     {
-        deltaTLimiter_ = "acoustic+sediment stress";
+        deltaTLimiter_ = "mixture acoustic";
     }
     // The sediment viscosity is implicit with implicit drag integration
     if
