@@ -99,8 +99,10 @@ TEST_CASE("suspensions settle at the drag model's settling velocity", "[mixture]
             // The same drag law, evaluated independently of the cloud
             const scalar wExact = WenYuSettling(tc.sphProperties(), alpha0, cloud.g());
 
-            INFO("alpha " << alpha0 << " (middle mean " << s.second() << "): SPH slip "
-                << wSph << " m/s, model " << wExact << " m/s");
+            // WARN: the figures of doc/validation.md §2.1, read from the log
+            WARN("alpha " << alpha0 << " (middle mean " << s.second() << "): SPH slip "
+                << wSph << " m/s, model " << wExact << " m/s ("
+                << 100*(wSph/wExact - 1) << " %)");
             CHECK(std::abs(s.second() - alpha0) < 0.01*alpha0);
             CHECK(std::abs(wSph - wExact) < tolerance*wExact);
         }
