@@ -31,20 +31,7 @@ TEST_CASE("a mixture run whose thread count changes gives the 1-thread results b
     const auto run = [](const word& name, const word& mode)
     {
         SPHtest::testCase tc("test/cases/sedimentBed", name);
-        dictionary& d = tc.sphProperties();
-        d.set("ompMinParticles", 0);
-        d.set
-        (
-            "threads",
-            dictionary
-            (
-                IStringStream
-                (
-                    "type " + mode + "; windowSteps 4; windowTime 0;"
-                    " probeInterval 2;"
-                )()
-            )
-        );
+        tc.setFastThreads(mode);
         const auto packed = [](const point& c) { return c.x() < 0.02 && c.y() < 0.04; };
         tc.setField("alpha.sediment", [&](const point& c) { return packed(c) ? 0.55 : 0.0; });
         tc.setField("alpha.water", [&](const point& c) { return packed(c) ? 0.45 : 1.0; });

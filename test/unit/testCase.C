@@ -107,3 +107,21 @@ void Foam::SPHtest::testCase::setUniform(const word& fieldName, const scalar val
 {
     setField(fieldName, [value](const point&) { return value; });
 }
+
+
+void Foam::SPHtest::testCase::setFastThreads(const word& mode)
+{
+    sphProperties_->set("ompMinParticles", 0);
+    sphProperties_->set
+    (
+        "threads",
+        dictionary
+        (
+            IStringStream
+            (
+                "type " + mode + "; windowSteps 4; windowTime 0;"
+                " probeInterval 2;"
+            )()
+        )
+    );
+}

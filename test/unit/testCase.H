@@ -97,6 +97,11 @@ public:
     //- setField with a uniform value
     void setUniform(const word& fieldName, const scalar value);
 
+    //- Thread count "fixed" or "adaptive" with short windows (4 steps, no
+    //  minimum time, a probe every 2 windows) and the parallel loops on
+    //  whatever the particle count: a short run changes its count often
+    void setFastThreads(const word& mode);
+
     //- Run the solver loop until endTime; call check(cloud) after each step
     template<class Check>
     void run(SPH::sphCloud& cloud, const scalar endTime, const Check& check)

@@ -268,21 +268,8 @@ TEST_CASE("a run whose thread count changes gives the 1-thread results bitwise",
     const auto run = [](const word& name, const word& mode)
     {
         SPHtest::testCase tc("tutorials/water/damBreak", name);
-        dictionary& d = tc.sphProperties();
-        d.set("dp", 0.05715/10);
-        d.set("ompMinParticles", 0);
-        d.set
-        (
-            "threads",
-            dictionary
-            (
-                IStringStream
-                (
-                    "type " + mode + "; windowSteps 4; windowTime 0;"
-                    " probeInterval 2;"
-                )()
-            )
-        );
+        tc.sphProperties().set("dp", 0.05715/10);
+        tc.setFastThreads(mode);
         autoPtr<SPH::sphCloud> cloud = tc.makeCloud();
         tc.run(cloud.ref(), 0.05, [](const SPH::sphCloud&){});
         const SPH::adaptiveThreads& t = cloud->threads();

@@ -1,16 +1,22 @@
 #!/usr/bin/python3
-"""plotSpeed.py OUT.png LABEL=RUN ...: largest particle speed / sqrt(gH) against
-time from each run's results.csv (sphHydrostaticCheck), times counted from
-the end of the settling for the settled runs (their results.csv already
-is), with the 1 % goal."""
+"""plotSpeed.py [-ymax Y] OUT.png LABEL=RUN ...: largest particle speed /
+sqrt(gH) against time from each run's results.csv (sphHydrostaticCheck),
+times counted from the end of the settling for the settled runs (their
+results.csv already is), with the 1 % goal; -ymax fixes the axis and puts
+the legend in two columns at the top right (the tank tutorial's picture:
+plotSpeed.py -ymax 2.1 ...)."""
 import sys, csv
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
-out = sys.argv[1]
+args = sys.argv[1:]
+ymax = None
+if args[0] == "-ymax":
+    ymax = float(args[1]); args = args[2:]
+out = args[0]
 fig, ax = plt.subplots(figsize=(7, 4))
-styles = ["C0--", "C1--", "C0-", "C1-", "C2-.", "C3-."]
-for k, arg in enumerate(sys.argv[2:]):
+styles = ["C0--", "C1--", "C0-", "C1-", "C2-.", "C3:"]
+for k, arg in enumerate(args[1:]):
     label, run = arg.split("=", 1)
     rows = [r for r in csv.reader(l for l in open(run + "/results.csv") if not l.startswith("#"))][1:]
     t = [float(r[0]) for r in rows]
@@ -19,9 +25,12 @@ for k, arg in enumerate(sys.argv[2:]):
 ax.axhline(1, color="k", lw=0.8, ls=":", label="goal 1 %")
 ax.set_xlabel("t [s]")
 ax.set_ylabel(r"max $|u|/\sqrt{gH}$ [%]")
-ax.set_ylim(0, None)
+ax.set_ylim(0, ymax)
 ax.grid(alpha=0.3)
-ax.legend(fontsize=8)
+if ymax is None:
+    ax.legend(fontsize=8)
+else:
+    ax.legend(fontsize=7, loc="upper right", ncol=2)
 ax.set_title("hydrostatic tank: largest particle speed at the written times")
 fig.tight_layout()
 fig.savefig(out, dpi=120)
