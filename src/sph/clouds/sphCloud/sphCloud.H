@@ -767,8 +767,9 @@ public:
             }
 
             //- Fluid pressure from the equation of state (work-shared
-            //  inside a parallel region)
-            void updatePressure();
+            //  inside a parallel region; a derived cloud may set the
+            //  pressure of particles without pore water pressure after it)
+            virtual void updatePressure();
 
             //- Neighbour search, pressure, wall state and pair rates
             void updateRates();

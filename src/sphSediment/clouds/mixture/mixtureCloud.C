@@ -38,6 +38,13 @@ Foam::SPH::mixtureCloud::contactPackingNames
     { contactPackingType::referenceWater, "referenceWater" },
 });
 
+const Foam::Enum<Foam::SPH::mixtureCloud::poreWaterType>
+Foam::SPH::mixtureCloud::poreWaterNames
+({
+    { poreWaterType::saturated, "saturated" },
+    { poreWaterType::unsaturated, "unsaturated" },
+});
+
 const Foam::Enum<Foam::SPH::mixtureCloud::sedimentFluxType>
 Foam::SPH::mixtureCloud::sedimentFluxNames
 ({
@@ -224,6 +231,11 @@ void Foam::SPH::mixtureCloud::initialiseSediment()
         alphaS_[i] = a;
     }
 
+    if (poreWaterUnsaturated())
+    {
+        initialisePoreState();
+    }
+
     if (stress_->dilatant())
     {
         initialisePacking();
@@ -263,6 +275,127 @@ void Foam::SPH::mixtureCloud::initialisePacking()
     for (label i = 0; i < nFluid_; ++i)
     {
         packing_[i] = max(alphaS_[i], alphaContact);
+    }
+}
+
+
+bool Foam::SPH::mixtureCloud::poreWaterUnsaturated() const
+{
+    const word name
+    (
+        dict_.getOrDefault<word>
+        (
+            "poreWater", poreWaterNames[poreWaterType::saturated]
+        )
+    );
+    if (!poreWaterNames.found(name))
+    {
+        FatalIOErrorInFunction(dict_)
+            << "Unknown poreWater " << name << " in " << dict_.name() << nl
+            << "    valid: " << poreWaterNames.sortedToc() << nl
+            << exit(FatalIOError);
+    }
+    return poreWaterNames[name] == poreWaterType::unsaturated;
+}
+
+
+void Foam::SPH::mixtureCloud::initialisePoreState()
+{
+    const label n = x_.size();
+    const word fieldName(sediment_->fieldName("unsaturated"));
+    const tmp<scalarField> tcellFlag(readCellField(fieldName));
+    const scalarField& cellFlag = tcellFlag();
+
+    // omega: 1 saturated (walls and free water included), 0 unsaturated
+    wetting_.setSize(n, 1);
+    dwettingdt_.setSize(n, 0);
+    wetLength_.setSize(n, 0);
+    wetLengthNext_.setSize(n, 0);
+
+    const scalar rho0 = eos_->rho0();
+    label nUnsat = 0;
+    for (label i = 0; i < nFluid_; ++i)
+    {
+        const label celli =
+            seedCells_.size() == nFluid_ ? seedCells_[i] : mesh_.findCell(x_[i]);
+        const scalar flag = cellFlag[celli];
+        if (flag != 0 && flag != 1)
+        {
+            FatalIOErrorInFunction(dict_)
+                << "Initial " << fieldName << " = " << flag << " in cell "
+                << celli << " at " << x_[i] << " (poreWater unsaturated in "
+                << dict_.name() << ")" << nl
+                << "    allowed: 0 (saturated) or 1 (unsaturated)" << nl
+                << exit(FatalIOError);
+        }
+        if (flag == 1 && alphaS_[i] > 0)
+        {
+            // Atmospheric pore pressure: the held water at its reference
+            // density (not the hydrostatic one from the column's top); the
+            // particle fills its lattice cell at it
+            wetting_[i] = 0;
+            rho_[i] = rho0;
+            p_[i] = 0;
+            m_[i] = rho0*pow(dp_, nDim_);
+            ++nUnsat;
+        }
+    }
+    reduce(nUnsat, sumOp<label>());
+
+    Info<< "    poreWater unsaturated: " << nUnsat << " particles with air in"
+        << " their pores (" << fieldName << " = 1)" << nl;
+}
+
+
+Foam::label Foam::SPH::mixtureCloud::nUnsaturated() const
+{
+    label count = 0;
+    for (label i = 0; i < nFluid_; ++i)
+    {
+        if (unsaturated(i)) ++count;
+    }
+    return returnReduce(count, sumOp<label>());
+}
+
+
+void Foam::SPH::mixtureCloud::advanceWetting
+(
+    const scalar dt,
+    const bool fromOld
+)
+{
+    // omega from its start value; a particle reaching 1 is saturated, with
+    // the wetted length of the neighbour that wetted it.  Nothing else
+    // changes at the switch (its s and m^f are kept: conserved exactly)
+    const scalarField& start = fromOld ? wetting0_ : wetting_;
+    for (label i = 0; i < nFluid_; ++i)
+    {
+        if (start[i] >= 1)
+        {
+            wetting_[i] = 1;
+            continue;
+        }
+        const scalar omega = start[i] + dt*dwettingdt_[i];
+        if (omega >= 1)
+        {
+            wetLength_[i] = wetLengthNext_[i];
+        }
+        wetting_[i] = min(omega, scalar(1));
+    }
+}
+
+
+void Foam::SPH::mixtureCloud::updatePressure()
+{
+    singlePhaseCloud::updatePressure();
+    if (wetting_.empty()) return;
+
+    // Atmospheric pore pressure in the unsaturated particles (after the
+    // barrier of the equation of state's loop)
+    #pragma omp for schedule(dynamic, 8*sphChunk)
+    for (label i = 0; i < nFluid_; ++i)
+    {
+        if (wetting_[i] < 1) p_[i] = 0;
     }
 }
 
@@ -342,35 +475,51 @@ void Foam::SPH::mixtureCloud::compactUnderOwnWeight()
         reduce(count, sumOp<scalar>());
         shift = count > 0 ? sum/count : 0;
     }
-    scalarList alphaOfRank(maxRank + 1, scalar(0));
-    scalar above = 0;
-    forAll(alphaOfRank, k)
+    // The layers' alpha^s by rank; bulk (poreWater unsaturated): the
+    // held water's weight rho^f |g| layer (k + 1/2) carried as well (no
+    // buoyancy)
+    auto layersLaw = [&](const bool bulk) -> scalarList
     {
-        auto excess = [&](const scalar a)
+        scalarList alphaOfRank(maxRank + 1, scalar(0));
+        scalar above = 0;
+        forAll(alphaOfRank, k)
         {
-            return
-                stress_->compactionPressure(a - shift)
-              - submerged*layer*(above + 0.5*a);
-        };
-        // excess rises monotonically from its negative value at
-        // alphaMinFriction
-        scalar lo = min(stress_->alphaMinFriction() + shift, alphaTop);
-        scalar hi = alphaTop;
-        for (label iter = 0; iter < 60; ++iter)
-        {
-            const scalar mid = 0.5*(lo + hi);
-            (excess(mid) < 0 ? lo : hi) = mid;
+            const scalar heldWater =
+                bulk ? water_->rho()*magG*layer*(k + 0.5) : 0;
+            auto excess = [&](const scalar a) -> scalar
+            {
+                const scalar P =
+                    stress_->compactionPressure(a - shift)
+                  - submerged*layer*(above + 0.5*a);
+                return bulk ? P - heldWater : P;
+            };
+            // excess rises monotonically from its negative value at
+            // alphaMinFriction
+            scalar lo = min(stress_->alphaMinFriction() + shift, alphaTop);
+            scalar hi = alphaTop;
+            for (label iter = 0; iter < 60; ++iter)
+            {
+                const scalar mid = 0.5*(lo + hi);
+                (excess(mid) < 0 ? lo : hi) = mid;
+            }
+            alphaOfRank[k] = hi;
+            above += hi;
         }
-        alphaOfRank[k] = hi;
-        above += hi;
-    }
+        return alphaOfRank;
+    };
+    const scalarList alphaOfRank(layersLaw(false));
+    const scalarList alphaOfRankBulk
+    (
+        wetting_.size() ? layersLaw(true) : scalarList()
+    );
 
     // in every particle holding sediment (raised or lowered)
     scalar added = 0;
     for (label i = 0; i < nFluid_; ++i)
     {
         if (alphaS_[i] <= 0) continue;
-        scalar a = alphaOfRank[min(max(rankOf(i), 0), maxRank)];
+        const label rank = min(max(rankOf(i), 0), maxRank);
+        scalar a = unsaturated(i) ? alphaOfRankBulk[rank] : alphaOfRank[rank];
         if (packing_.size())
         {
             const scalar own = packing_[i] - stress_->alphaMinFriction();
@@ -379,7 +528,7 @@ void Foam::SPH::mixtureCloud::compactUnderOwnWeight()
         // contactPacking referenceWater: a is the packing at the
         // reference water density; the particle's water starts compressed
         // by its hydrostatic pressure (sphCloud::setHydrostaticDensity)
-        if (contactAtReferenceWater_)
+        if (contactAtReferenceWater_ && !unsaturated(i))
         {
             a = min
             (
@@ -691,6 +840,7 @@ void Foam::SPH::mixtureCloud::mixtureRates(const label a)
     (
         conservation_ == conservationType::conservative
      && !dispersion_->active()
+     && wetting_.empty()
     )
     {
         if (stress)
@@ -723,6 +873,26 @@ void Foam::SPH::mixtureCloud::mixtureRatesWith(const label a)
     const bool disperse = !Fast && dispersion_->active();
     const scalar Da = disperse ? dispersion_->diffusivity(nut_[a]) : 0;
 
+    // poreWater unsaturated (the run-time path only): the interface
+    // pressure and the wetting front (Description)
+    const bool unsatScene = !Fast && wetting_.size();
+    const bool unsatA = unsatScene && wetting_[a] < 1;
+    vector interfacePressure(Zero);
+    scalar wettingRate = 0, wetLengthNext = 0;
+    scalar frontSpeed = 0, headScale = 0;
+    vector up(Zero);
+    if (unsatA)
+    {
+        // Darcy's front speed per unit hydraulic gradient, k/alpha^f =
+        // alpha^f rho0 |g|/beta(alpha^s, 0) of the cloud's drag law
+        const scalar magG = mag(g_);
+        const scalar alphaF = 1 - alphaS_[a];
+        const scalar beta0 = drag_->K(alphaS_[a], 0);
+        frontSpeed = beta0 > VSMALL ? alphaF*eos_->rho0()*magG/beta0 : GREAT;
+        headScale = magG > VSMALL ? 1/(eos_->rho0()*magG) : 0;
+        up = magG > VSMALL ? -g_/magG : vector::zero;
+    }
+
     const scalar alphaA = alphaS_[a];
     const vector& usA = Us_[a];
     const vector slipA = u_[a] - usA;          // u^f - u^s
@@ -754,6 +924,35 @@ void Foam::SPH::mixtureCloud::mixtureRatesWith(const label a)
         const vector& gradW
     ) __attribute__((always_inline))
     {
+        if (unsatScene && !bIsWall)
+        {
+            const bool unsatB = wetting_[b] < 1;
+            if (unsatA != unsatB)
+            {
+                // The saturated particle's water pressure on both sides:
+                // the pair sum holds p_sat + 0, add the other p_sat
+                interfacePressure -= (Vb*(unsatA ? p_[b] : p_[a]))*gradW;
+            }
+            if (unsatA && !unsatB)
+            {
+                // Green-Ampt front from b: its head h_b - z_a lost over
+                // its wetted length plus the gap
+                const scalar r = sqrt(pair.r2);
+                const scalar head = p_[b]*headScale - (up & pair.rab);
+                const scalar length = wetLength_[b] + r;
+                if (head > 0 && r > VSMALL)
+                {
+                    const scalar rate =
+                        min(frontSpeed*head/(length*r), GREAT);
+                    if (rate > wettingRate)
+                    {
+                        wettingRate = rate;
+                        wetLengthNext = length;
+                    }
+                }
+            }
+        }
+
         const vector usB = bIsWall ? vector::zero : Us_[b];
         const scalar slipDotGradW = slipA & gradW;
         usAdvection += (Vb*slipDotGradW)*(usA - usB);
@@ -807,7 +1006,15 @@ void Foam::SPH::mixtureCloud::mixtureRatesWith(const label a)
         [this](const label b) { return V_[b]; },
         sedimentTerms
     );
-    const vector pressureForce = water.pressureFluid + water.pressureWall;
+    const vector pressureForce =
+        unsatScene
+      ? water.pressureFluid + water.pressureWall + interfacePressure
+      : water.pressureFluid + water.pressureWall;
+    if (unsatScene)
+    {
+        dwettingdt_[a] = wettingRate;
+        wetLengthNext_[a] = wetLengthNext;
+    }
     const vector viscous = water.viscousFluid + water.viscousWall;
 
     const scalar alphaF = 1 - alphaA;
@@ -827,6 +1034,15 @@ void Foam::SPH::mixtureCloud::mixtureRatesWith(const label a)
         conservative
       ? alphaF*(rho_[a]*water.continuity + water.diffusion)
       : rho_[a]*(water.continuity + dalphaSdt_[a]/alphaF) + water.diffusion;
+    if (unsatA)
+    {
+        // No pore water pressure to smooth: the density of the held water
+        // follows the particle's volume
+        drhodt_[a] =
+            conservative
+          ? alphaF*rho_[a]*water.continuity
+          : rho_[a]*(water.continuity + dalphaSdt_[a]/alphaF);
+    }
 
     // Accelerations without drag and sediment shear, which
     // advanceVelocities applies
@@ -851,6 +1067,7 @@ void Foam::SPH::mixtureCloud::advanceVelocities
 {
     const scalar rhoS = sediment_->rho();
     const bool implicit = dragIntegration_ == dragIntegrationType::implicit;
+    const bool unsatScene = wetting_.size();
 
     #pragma omp parallel for schedule(dynamic, sphChunk) \
         if (x_.size() >= ompMinParticles_)
@@ -864,6 +1081,24 @@ void Foam::SPH::mixtureCloud::advanceVelocities
         // Start values advanced by the explicit accelerations
         const vector Af = ufStart[i] + dt*dudt_[i];
         const vector As = usStart[i] + dt*(dUsdt_[i] + shearPull_[i]);
+
+        if (unsatScene && wetting_[i] < 1)
+        {
+            // Held pore water: one velocity, the mixture's momentum
+            //   (m^f + m^s (1 + r)) u = m^f Af + m^s As   (implicit shear)
+            // or with the shear explicit, (m^f + m^s) u = m^f Af + m^s (As
+            // - r u^s_0); m per unit volume alpha rho
+            const scalar mf = (1 - alphaS_[i])*rho_[i];
+            const scalar ms = alphaS_[i]*rhoS;
+            const scalar r = dt*C;
+            const vector u =
+                implicit
+              ? (mf*Af + ms*As)/(mf + ms*(1 + r))
+              : (mf*Af + ms*(As - r*usStart[i]))/(mf + ms);
+            u_[i] = u;
+            Us_[i] = u;
+            continue;
+        }
 
         if (!implicit)
         {
@@ -969,6 +1204,13 @@ void Foam::SPH::mixtureCloud::reorderFluid(const labelList& newToOld)
         permuteFirst(packing_, newToOld);
         permuteFirst(dpackingdt_, newToOld);
     }
+    if (wetting_.size())
+    {
+        permuteFirst(wetting_, newToOld);
+        permuteFirst(dwettingdt_, newToOld);
+        permuteFirst(wetLength_, newToOld);
+        permuteFirst(wetLengthNext_, newToOld);
+    }
     if (sedVol_.size())
     {
         permuteFirst(sedVol_, newToOld);
@@ -999,6 +1241,13 @@ void Foam::SPH::mixtureCloud::compactFluid(const boolList& keep)
             compactFirst(packing_, keep);
             compactFirst(dpackingdt_, keep);
         }
+        if (wetting_.size())
+        {
+            compactFirst(wetting_, keep);
+            compactFirst(dwettingdt_, keep);
+            compactFirst(wetLength_, keep);
+            compactFirst(wetLengthNext_, keep);
+        }
         if (sedVol_.size())
         {
             compactFirst(sedVol_, keep);
@@ -1027,6 +1276,10 @@ void Foam::SPH::mixtureCloud::collectOutputFields
     if (packing_.size())
     {
         f.scalars.insert(sediment_->fieldName("packing"), &packing_);
+    }
+    if (wetting_.size())
+    {
+        f.scalars.insert(sediment_->fieldName("wetting"), &wetting_);
     }
 }
 
@@ -1107,7 +1360,9 @@ Foam::label Foam::SPH::mixtureCloud::nSedimentFields() const
             waterMass_.size(), partialDensity_.size(),
             V_.size(), Ps_.size(), muS_.size(), beta_.size(),
             shearRate_.size(), label(shearPull_.size()),
-            packing_.size(), dpackingdt_.size(), packing0_.size()
+            packing_.size(), dpackingdt_.size(), packing0_.size(),
+            wetting_.size(), dwettingdt_.size(), wetting0_.size(),
+            wetLength_.size(), wetLengthNext_.size()
         }
     )
     {
@@ -1131,6 +1386,10 @@ void Foam::SPH::mixtureCloud::storeOldState()
     if (packing_.size())
     {
         packing0_ = packing_;
+    }
+    if (wetting_.size())
+    {
+        wetting0_ = wetting_;
     }
     closures0_ = {maxSoundSpeed_, maxNuS_, maxDragRate_};
 }
@@ -1211,6 +1470,11 @@ void Foam::SPH::mixtureCloud::advanceFields(const scalar dt, const bool fromOld)
             packing_[i] =
                 min(max(packingStart[i] + dt*dpackingdt_[i], 0), alphaMax);
         }
+    }
+
+    if (wetting_.size())
+    {
+        advanceWetting(dt, fromOld);
     }
 }
 

@@ -210,6 +210,81 @@ Description
     water's reference sound speed (Tait's slope at rho0, as in the
     single-phase limit); |u|max is the water velocity's.
 
+    Unsaturated pore state (poreWater unsaturated; default saturated, in
+    which case nothing below is allocated or evaluated and the cloud runs
+    bitwise as without it).  Every particle of the mixture is water plus
+    grains; a sand body standing in air (a barrier dam, doc/notes/unsat.md)
+    has air in its pores, atmospheric pore pressure, and takes up the free
+    water only at the Darcy speed of the sand.  Saturated, its pore water
+    pressure would start hydrostatic from each column's top and fall to 0 at
+    its faces: the water seeps out, and the seepage force makes the body
+    slump as a saturated heap (tan beta = (gamma'/gamma_sat) tan phi).  A
+    particle flagged by the field unsaturated.<sediment> of the start time
+    (1: unsaturated, 0: saturated; set with setFields like
+    alpha.<sediment>; other values are an error; a particle without
+    sediment is free water and always saturated) starts unsaturated:
+    - its pore pressure is atmospheric: its water pressure p = 0 (set after
+      the equation of state, updatePressure), so no hydrostatic or EOS
+      pressure of its own acts on its grains, no buoyancy, no seepage;
+    - its pore water is held by the grains and moves with them (u^f = u^s,
+      the drag's infinite-coupling limit): the particle moves as one body
+      of its grains and its held water, the 2 x 2 drag solve replaced by
+      the mixture's momentum
+          (m^s + m^f) u = m^f A^f + m^s A^s,    m = alpha rho per volume,
+      with the sediment shear implicit as before (m^s r u on the left):
+      the pressure, contact and shear forces act on the whole particle;
+    - its weight is the particle's bulk weight (grains and held water),
+      carried by the contact stress; the lithostatic start
+      (sedimentInitialisation lithostatic) of its layers uses it,
+          P^s(alpha_k) = |g| t [(rho^s - rho^f)(sum_{j<k} alpha_j
+                         + alpha_k/2) + rho^f (k + 1/2)];
+    - its contact packing is alpha^s as it stands (contactPacking
+      referenceWater does not apply: the volume change of the particle is
+      the skeleton's, its pore air gives way);
+    - at the interface with a saturated particle b the pair's water
+      pressure is the saturated particle's, 2 p_b (not p_b + 0): the free
+      water presses on the unsaturated body as on a wall (the total-stress
+      load of the reservoir on the dam's face, carried by its contact
+      stress), and the water does not flow into the body's particles.
+      The pair force stays antisymmetric (momentum conserved);
+    - wetting (a sharp Green-Ampt front without suction head): each
+      unsaturated particle a carries a wetting progress omega_a in [0, 1),
+      advanced at
+          d omega_a/dt = max_b v_ab/|r_ab|,
+          v_ab = (k_a/alpha^f_a) max(0, h_b - z_a)/(L_b + |r_ab|),
+      over its saturated fluid neighbours b, with h_b = p_b/(rho0 |g|) +
+      z_b the neighbour's piezometric head (z along -g), L_b its wetted
+      length (0 for the particles saturated at the start, free water
+      included; L_a = L_b + |r_ab| of the neighbour of the largest rate
+      when a is wetted) and k_a = (alpha^f_a)^2 rho0 |g|/beta(alpha^s_a, 0)
+      the hydraulic conductivity of the cloud's own drag law at zero slip
+      (Darcy's law of eq. 17 at rest: for the sand of the barrier dam,
+      Ergun's 1.7 mm/s).  v_ab is Darcy's front speed K i/n with the head
+      lost over the wetted length: the front advances as sqrt(2 K H t/n)
+      behind a head H, as Green and Ampt's (1911) without the suction
+      head.  When omega_a reaches 1 the particle is saturated: its water
+      pressure is then its equation of state's, the drag couples its two
+      velocities again.  Nothing is transferred at the switch: the particle
+      keeps its sediment volume s and water mass m^f (conservative form),
+      so sediment and water are conserved to round-off through it.
+    Simplifications, all named: the held water is the particle's whole
+    pore water (the bulk weight is the saturated one, as in the capillary
+    fringe of a sand, but without the suction's apparent cohesion; the
+    statics of a cohesionless heap do not depend on the weight's size);
+    no suction head in the front, no air pressure, no partial saturation
+    (a particle is unsaturated or saturated); the front's rate is the
+    largest over the neighbours (not a sum); the water pressure at the
+    interface is the saturated particle's (no pore-pressure gradient
+    inside the unsaturated particle); density diffusion does not act on
+    an unsaturated particle's own density (its water density is then the
+    tracer of its volume) but does on its saturated neighbours'; the wall
+    extrapolation of the water pressure and of P^s is unchanged (the
+    walls support an unsaturated particle's held water through the
+    hydrostatic term of the water pressure as before); the lithostatic
+    start counts only the sediment's layers (not the load of free water
+    standing on an unsaturated column) and each particle's rank uses its
+    own state's law; the wetting progress stays with the particle.
+
     A scene without a sediment phase (phases (water);) allocates none of
     the sediment fields and runs exactly the single-phase engine.
 
@@ -261,6 +336,9 @@ Usage
                                         // bed's submerged weight
     contactPacking  compressedWater;    // or referenceWater: P^s at the
                                         // packing with the water at rho0
+    poreWater       saturated;          // or unsaturated: the particles
+                                        // of unsaturated.<sediment> = 1
+                                        // start with air in their pores
     turbulence      laminar;            // or { type Smagorinsky; Cs 0.12; }
     turbulentDispersion none;           // or { type SchmidtNumber; sigmaC 0.5; }
     \endverbatim
@@ -316,6 +394,10 @@ public:
     enum class contactPackingType { compressedWater, referenceWater };
     static const Enum<contactPackingType> contactPackingNames;
 
+    //- The pore state of the sediment at the start (Description)
+    enum class poreWaterType { saturated, unsaturated };
+    static const Enum<poreWaterType> poreWaterNames;
+
 
 private:
 
@@ -365,6 +447,15 @@ private:
             scalarField dpackingdt_;
             scalarField packing0_;
 
+            // poreWater unsaturated only: the wetting progress omega (1:
+            // saturated), its rate and start value, the wetted length L
+            // and the L a particle gets when it is wetted
+            scalarField wetting_;
+            scalarField dwettingdt_;
+            scalarField wetting0_;
+            scalarField wetLength_;
+            scalarField wetLengthNext_;
+
             // Per-evaluation work fields
             scalarField partialDensity_; //!< (1 - alpha^s) rho^f advanced
                                          //   (conservative)
@@ -405,13 +496,31 @@ private:
         //- Dilatancy: alpha_0 from the initial alpha^s
         void initialisePacking();
 
+        //- The poreWater entry is unsaturated (FatalIOError for a word
+        //  other than saturated or unsaturated)
+        bool poreWaterUnsaturated() const;
+
+        //- poreWater unsaturated: the flag field unsaturated.<sediment>,
+        //  the unsaturated particles' water at rho0 and p = 0
+        void initialisePoreState();
+
+        //- True if fluid particle i has air in its pores (Description)
+        bool unsaturated(const label i) const
+        {
+            return wetting_.size() && wetting_[i] < 1;
+        }
+
+        //- poreWater unsaturated: the wetting progress advanced from its
+        //  start value; the particles that reach 1 are saturated
+        void advanceWetting(const scalar dt, const bool fromOld);
+
         //- The packing whose compaction law value is P^s of particle i:
         //  alpha^s, or its elastic part alpha^s - alpha_0 +
         //  alphaMinFriction with a dilatancy
         scalar contactPacking(const label i) const
         {
             const scalar a =
-                contactAtReferenceWater_
+                contactAtReferenceWater_ && !unsaturated(i)
               ? packingAtReferenceWater(alphaS_[i], rho_[i]/eos_->rho0())
               : alphaS_[i];
             return
@@ -627,6 +736,17 @@ public:
         //- Number of per-particle fields this cloud allocated beyond the
         //  single-phase engine's
         label nSedimentFields() const;
+
+        //- The equation of state's pressure; 0 for the unsaturated
+        //  particles (atmospheric pore pressure)
+        virtual void updatePressure();
+
+        //- The wetting progress omega (1 saturated; empty with poreWater
+        //  saturated)
+        const scalarField& wetting() const noexcept { return wetting_; }
+
+        //- Number of fluid particles with air in their pores
+        label nUnsaturated() const;
 
         virtual void storeOldState();
         virtual void advanceFields(const scalar dt, const bool fromOld);

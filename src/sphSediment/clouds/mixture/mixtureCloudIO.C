@@ -76,6 +76,25 @@ void Foam::SPH::mixtureCloud::readSedimentState()
         dpackingdt_.setSize(n, 0);
     }
 
+    if (poreWaterUnsaturated())
+    {
+        const word name(sediment_->fieldName("wetting"));
+        if (!isFile(stateDir()/name))
+        {
+            FatalErrorInFunction
+                << "poreWater unsaturated needs the wetting progress of the"
+                << " restart state, but " << stateDir()/name << " is missing"
+                << " (a state written with poreWater saturated)" << nl
+                << "    restart from a state of a run with poreWater"
+                << " unsaturated, or start from the initial time" << nl
+                << exit(FatalError);
+        }
+        readStateField(name, wetting_);
+        readStateField("wetLength", wetLength_);
+        dwettingdt_.setSize(n, 0);
+        wetLengthNext_.setSize(n, 0);
+    }
+
     if (conservation_ == conservationType::conservative)
     {
         if (isFile(stateDir()/"waterMass"))
@@ -171,6 +190,10 @@ void Foam::SPH::mixtureCloud::restoreOldState()
     {
         packing_ = packing0_;
     }
+    if (wetting_.size())
+    {
+        wetting_ = wetting0_;
+    }
     maxSoundSpeed_ = closures0_[0];
     maxNuS_ = closures0_[1];
     maxDragRate_ = closures0_[2];
@@ -225,6 +248,11 @@ void Foam::SPH::mixtureCloud::writeStateFields
     if (packing_.size())
     {
         writeStateField(dir, sediment_->fieldName("packing"), packing_);
+    }
+    if (wetting_.size())
+    {
+        writeStateField(dir, sediment_->fieldName("wetting"), wetting_);
+        writeStateField(dir, "wetLength", wetLength_);
     }
     if (sedVol_.size())
     {

@@ -1,0 +1,334 @@
+// The unsaturated pore state of the mixture (poreWater unsaturated,
+// mixtureCloud.H): a sand bed in air carries its bulk weight by contact
+// stress with atmospheric pore pressure and no seepage; under ponded water
+// it is wetted from the top at Green and Ampt's rate, with its sediment and
+// water conserved to round-off; bad input; off costs nothing.
+
+#include "catch.hpp"
+#include "testCase.H"
+#include "mixtureCloud.H"
+#include "dragModel.H"
+#include "volFields.H"
+#include <functional>
+
+using namespace Foam;
+
+namespace
+{
+
+SPH::mixtureCloud& asMixture(SPH::sphCloud& cloud)
+{
+    return dynamic_cast<SPH::mixtureCloud&>(cloud);
+}
+
+//- Write the flag field unsaturated.sediment of the start time (the test
+//  cases do not carry one): flagAt(cell centre)
+template<class FlagAt>
+void writeFlag(SPHtest::testCase& tc, const FlagAt& flagAt)
+{
+    volScalarField flag
+    (
+        IOobject
+        (
+            "unsaturated.sediment",
+            tc.runTime().timeName(),
+            tc.mesh(),
+            IOobject::NO_READ,
+            IOobject::NO_WRITE,
+            false
+        ),
+        tc.mesh(),
+        dimensionedScalar(dimless, Zero)
+    );
+    forAll(flag, celli)
+    {
+        flag[celli] = flagAt(tc.mesh().C()[celli]);
+    }
+    flag.write();
+}
+
+//- The bed of test/cases/sedimentBed (y < 0.04 m, alpha^s 0.55) with air
+//  above it (water: alpha.water 0 there) or the case's water
+void setBed(SPHtest::testCase& tc, const bool waterAbove)
+{
+    const scalar yBed = 0.04;
+    tc.setField("alpha.sediment", [=](const point& c) { return c.y() < yBed ? 0.55 : 0.0; });
+    tc.setField("alpha.water", [=](const point& c)
+    {
+        return c.y() < yBed ? 0.45 : (waterAbove ? 1.0 : 0.0);
+    });
+    writeFlag(tc, [=](const point& c) { return c.y() < yBed ? 1.0 : 0.0; });
+    tc.sphProperties().set("poreWater", "unsaturated");
+}
+
+//- Least-squares slope dP^s/dy and mean alpha^s of the particles with
+//  yLo < y < yHi
+Tuple2<scalar, scalar> contactStressGradient
+(
+    const SPH::mixtureCloud& c,
+    const scalar yLo,
+    const scalar yHi
+)
+{
+    scalar n = 0, sy = 0, sp = 0, syy = 0, syp = 0, sa = 0;
+    for (label i = 0; i < c.nFluid(); ++i)
+    {
+        const scalar y = c.x()[i].y();
+        if (y <= yLo || y >= yHi || c.alphaS()[i] <= 0) continue;
+        const scalar p = c.Ps()[i];
+        n += 1; sy += y; sp += p; syy += y*y; syp += y*p; sa += c.alphaS()[i];
+    }
+    const scalar slope = (n*syp - sy*sp)/max(n*syy - sy*sy, VSMALL);
+    return Tuple2<scalar, scalar>(slope, sa/max(n, scalar(1)));
+}
+
+//- Highest particle centre holding sediment
+scalar bedTop(const SPH::mixtureCloud& c)
+{
+    scalar top = -GREAT;
+    for (label i = 0; i < c.nFluid(); ++i)
+    {
+        if (c.alphaS()[i] > 0.25) top = max(top, c.x()[i].y());
+    }
+    return top;
+}
+
+} // End anonymous namespace
+
+
+TEST_CASE("an unsaturated bed in air carries its bulk weight by contact stress, with atmospheric pore pressure and no seepage", "[mixture][unsaturated][physics]")
+{
+    // 0.04 m of sand (alpha^s 0.55, compacted under its own weight) with
+    // air in its pores, nothing above it, 0.5 s.  Atmospheric pore
+    // pressure: p = 0 in every particle at every step; the pore water held:
+    // u^f = u^s exactly (no seepage: water with its hydrostatic pressure
+    // would drain from it, u^f - u^s about 1 mm/s downward); no buoyancy:
+    // the skeleton carries the bulk weight,
+    //   dP^s/dy = -(alpha^s rho^s + (1 - alpha^s) rho^f) g,
+    // 2.2 times the submerged weight alpha^s (rho^s - rho^f) g that a
+    // saturated bed carries (tolerance 5 %, as the saturated bed's test).
+    // The surface stays (2 % of the depth), nothing is wetted (no free
+    // water), sediment and water are conserved to round-off.
+    SPHtest::testCase tc("test/cases/sedimentBed", "unsaturatedBedInAir");
+    setBed(tc, false);
+    autoPtr<SPH::sphCloud> cloudPtr = tc.makeCloud();
+    SPH::mixtureCloud& cloud = asMixture(cloudPtr.ref());
+
+    const label nUnsat0 = cloud.nUnsaturated();
+    REQUIRE(nUnsat0 == cloud.nFluid());
+    const scalar top0 = bedTop(cloud);
+    const scalar depth = top0 + 0.5*cloud.dp();
+    const scalar sediment0 = cloud.sedimentVolume();
+    const scalar water0 = cloud.waterMass();
+
+    scalar maxP = 0, maxSlip = 0;
+    tc.run
+    (
+        cloud,
+        0.5,
+        [&](const SPH::sphCloud&)
+        {
+            for (label i = 0; i < cloud.nFluid(); ++i)
+            {
+                maxP = max(maxP, mag(cloud.p()[i]));
+                maxSlip = max(maxSlip, mag(cloud.u()[i] - cloud.Us()[i]));
+            }
+        }
+    );
+
+    const Tuple2<scalar, scalar> grad =
+        contactStressGradient(cloud, 0.2*depth, 0.7*depth);
+    const scalar alpha = grad.second();
+    const scalar g = mag(cloud.g());
+    const scalar bulk =
+        (alpha*cloud.sediment().rho() + (1 - alpha)*cloud.water().rho())*g;
+    const scalar submerged =
+        alpha*(cloud.sediment().rho() - cloud.water().rho())*g;
+    const scalar surfaceMove = bedTop(cloud) - top0;
+
+    WARN("dPs/dy " << grad.first() << " Pa/m, bulk weight " << -bulk
+        << " Pa/m (ratio " << -grad.first()/bulk << "; submerged weight "
+        << -submerged << "); surface moved " << surfaceMove << " m; max |p| "
+        << maxP << ", max |u^f - u^s| " << maxSlip);
+    CHECK(maxP == 0);
+    CHECK(maxSlip == 0);
+    CHECK(std::abs(-grad.first()/bulk - 1) < 0.05);
+    CHECK(std::abs(surfaceMove) < 0.02*depth);
+    CHECK(cloud.nUnsaturated() == nUnsat0);
+    CHECK(std::abs(cloud.sedimentVolume()/sediment0 - 1) < 1e-10);
+    CHECK(std::abs(cloud.waterMass()/water0 - 1) < 1e-12);
+}
+
+
+namespace
+{
+
+//- Green and Ampt's (1911) front depth under a ponded head H0 without
+//  suction: dL/dt = K (H0 + L)/(n L), i.e. t = (n/K)(L - H0 ln(1 + L/H0))
+scalar GreenAmptDepth
+(
+    const scalar t,
+    const scalar K,
+    const scalar n,
+    const scalar H0
+)
+{
+    scalar lo = 0, hi = 1;
+    for (label iter = 0; iter < 100; ++iter)
+    {
+        const scalar L = 0.5*(lo + hi);
+        const scalar tL = n/K*(L - H0*std::log(1 + L/H0));
+        (tL < t ? lo : hi) = L;
+    }
+    return 0.5*(lo + hi);
+}
+
+} // End anonymous namespace
+
+
+TEST_CASE("an unsaturated bed under ponded water is wetted at Green and Ampt's rate, conserving sediment and water", "[mixture][unsaturated][conservation]")
+{
+    // The bed of the test above under 0.04 m of still water, 0.5 s.  The
+    // free water enters from the top: the wetted depth (the wetted share
+    // of the bed's particles times the bed's depth: the infiltrated volume
+    // per unit area over n) follows Green and Ampt's sharp front
+    // under the head H0 = 0.04 m with the Darcy conductivity of the case's
+    // drag law at rest, K = (1 - alpha)^2 rho^f g/beta(alpha, 0), built
+    // here from the phase dictionaries independently of the cloud, and n =
+    // 1 - alpha.  The front is resolved by layers of dp, and a layer counts
+    // as wetted once the front has crossed it: the wetted depth lies
+    // between L(t) - 1.6 dp and L(t) + 0.5 dp (the discrete front crosses
+    // layer k at (n/(K H0)) dp^2 k(k+1)/2, the continuous one at
+    // (n/(K H0)) dp^2 k^2/2).  Fails for a front at the unit-gradient speed
+    // K/n (no layer in 0.5 s) or a particle wetted on contact (the whole
+    // bed).  Across the switch nothing is transferred: the sediment volume
+    // and the water mass stay to round-off; the unsaturated particles keep
+    // p = 0 throughout.
+    SPHtest::testCase tc("test/cases/sedimentBed", "unsaturatedBedWetting");
+    setBed(tc, true);
+    autoPtr<SPH::sphCloud> cloudPtr = tc.makeCloud();
+    SPH::mixtureCloud& cloud = asMixture(cloudPtr.ref());
+
+    const scalar dp = cloud.dp();
+    const scalar top0 = bedTop(cloud);
+    const scalar surface = top0 + 0.5*dp;
+    const scalar sediment0 = cloud.sedimentVolume();
+    const scalar water0 = cloud.waterMass();
+    const label nUnsat0 = cloud.nUnsaturated();
+    REQUIRE(nUnsat0 > 0);
+
+    // Darcy's conductivity of the bed from its mean alpha^s
+    scalar alpha = 0, nBed = 0;
+    for (label i = 0; i < cloud.nFluid(); ++i)
+    {
+        if (cloud.alphaS()[i] > 0) { alpha += cloud.alphaS()[i]; nBed += 1; }
+    }
+    alpha /= nBed;
+    dictionary phases;
+    phases.add("sediment", tc.sphProperties().subDict("sediment"));
+    phases.add("water", tc.sphProperties().subDict("water"));
+    phases.add("drag", tc.sphProperties().subDict("drag"));
+    const SPH::phase sediment(phases, "sediment", SPH::phase::kind::dispersed);
+    const SPH::phase water(phases, "water", SPH::phase::kind::continuous);
+    autoPtr<SPH::dragModel> drag = SPH::dragModel::New(phases, sediment, water);
+    const scalar g = mag(cloud.g());
+    const scalar K = sqr(1 - alpha)*water.rho()*g/drag->K(alpha, 0);
+    const scalar H0 = 0.08 - surface;
+
+    scalar maxPUnsat = 0;
+    tc.run
+    (
+        cloud,
+        0.5,
+        [&](const SPH::sphCloud&)
+        {
+            for (label i = 0; i < cloud.nFluid(); ++i)
+            {
+                if (cloud.wetting()[i] < 1)
+                {
+                    maxPUnsat = max(maxPUnsat, mag(cloud.p()[i]));
+                }
+            }
+        }
+    );
+
+    // Wetted depth: the wetted part of the bed's particles times its
+    // depth (Green and Ampt's infiltrated volume n L per unit area)
+    const label nWetted = nUnsat0 - cloud.nUnsaturated();
+    const scalar wettedDepth = surface*nWetted/nBed;
+    scalar deepest = 0;
+    for (label i = 0; i < cloud.nFluid(); ++i)
+    {
+        if (cloud.alphaS()[i] > 0.25 && cloud.wetting()[i] >= 1)
+        {
+            deepest = max(deepest, surface - cloud.x()[i].y() + 0.5*dp);
+        }
+    }
+    const scalar t = tc.runTime().value();
+    const scalar L = GreenAmptDepth(t, K, 1 - alpha, H0);
+
+    WARN("K " << K << " m/s, alpha " << alpha << ", H0 " << H0
+        << " m: Green-Ampt depth " << L << " m at " << t << " s, wetted "
+        << wettedDepth << " m (" << nWetted << " of " << nUnsat0
+        << " particles; deepest wetted layer's bottom " << deepest
+        << " m); max |p| unsaturated " << maxPUnsat);
+    CHECK(maxPUnsat == 0);
+    CHECK(wettedDepth >= L - 1.6*dp);
+    CHECK(wettedDepth <= L + 0.5*dp);
+    CHECK(cloud.nUnsaturated() > 0);
+    CHECK(std::abs(cloud.sedimentVolume()/sediment0 - 1) < 1e-10);
+    CHECK(std::abs(cloud.clippedVolume()/sediment0) < 1e-10);
+    CHECK(std::abs(cloud.waterMass()/water0 - 1) < 1e-12);
+}
+
+
+TEST_CASE("poreWater: bad input stops with FatalIOError; saturated, named or not, runs bitwise as before", "[mixture][unsaturated][input]")
+{
+    {
+        SPHtest::testCase tc("test/cases/sedimentBed", "unsaturatedBadWord");
+        setBed(tc, true);
+        tc.sphProperties().set("poreWater", "dry");
+        SPHtest::checkNames
+        (
+            SPHtest::ioErrorOf([&]{ tc.makeCloud(); }),
+            {"poreWater", "dry", "saturated", "unsaturated"}
+        );
+    }
+    {
+        SPHtest::testCase tc("test/cases/sedimentBed", "unsaturatedBadFlag");
+        setBed(tc, true);
+        writeFlag(tc, [](const point& c) { return c.y() < 0.04 ? 0.5 : 0.0; });
+        SPHtest::checkNames
+        (
+            SPHtest::ioErrorOf([&]{ tc.makeCloud(); }),
+            {"unsaturated.sediment", "0.5", "0 (saturated) or 1 (unsaturated)"}
+        );
+    }
+
+    // Off: the same state after 40 steps, bitwise, and no field allocated
+    auto stateAfter = [](const bool named, label& nFields)
+    {
+        SPHtest::testCase tc("test/cases/sedimentBed", named ? "poreNamed" : "poreUnnamed");
+        if (named) tc.sphProperties().set("poreWater", "saturated");
+        autoPtr<SPH::sphCloud> cloudPtr = tc.makeCloud();
+        SPH::mixtureCloud& cloud = asMixture(cloudPtr.ref());
+        for (label step = 0; step < 40; ++step)
+        {
+            SPH::solveStep(tc.runTime(), cloud, GREAT);
+        }
+        nFields = cloud.nSedimentFields();
+        CHECK(cloud.wetting().empty());
+        return List<vector>(SubList<vector>(cloud.Us(), cloud.nFluid()));
+    };
+    label nNamed = 0, nUnnamed = 0;
+    const List<vector> named(stateAfter(true, nNamed));
+    const List<vector> unnamed(stateAfter(false, nUnnamed));
+    CHECK(nNamed == nUnnamed);
+    REQUIRE(named.size() == unnamed.size());
+    label nDiffer = 0;
+    forAll(named, i)
+    {
+        if (named[i] != unnamed[i]) ++nDiffer;
+    }
+    CHECK(nDiffer == 0);
+}
