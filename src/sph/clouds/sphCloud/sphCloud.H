@@ -767,9 +767,8 @@ public:
             }
 
             //- Fluid pressure from the equation of state (work-shared
-            //  inside a parallel region; a derived cloud may set the
-            //  pressure of particles without pore water pressure after it)
-            virtual void updatePressure();
+            //  inside a parallel region)
+            void updatePressure();
 
             //- Neighbour search, pressure, wall state and pair rates
             void updateRates();

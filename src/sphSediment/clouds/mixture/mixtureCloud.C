@@ -385,21 +385,6 @@ void Foam::SPH::mixtureCloud::advanceWetting
 }
 
 
-void Foam::SPH::mixtureCloud::updatePressure()
-{
-    singlePhaseCloud::updatePressure();
-    if (wetting_.empty()) return;
-
-    // Atmospheric pore pressure in the unsaturated particles (after the
-    // barrier of the equation of state's loop)
-    #pragma omp for schedule(dynamic, 8*sphChunk)
-    for (label i = 0; i < nFluid_; ++i)
-    {
-        if (wetting_[i] < 1) p_[i] = 0;
-    }
-}
-
-
 void Foam::SPH::mixtureCloud::compactUnderOwnWeight()
 {
     const scalar magG = mag(g_);
@@ -873,11 +858,10 @@ void Foam::SPH::mixtureCloud::mixtureRatesWith(const label a)
     const bool disperse = !Fast && dispersion_->active();
     const scalar Da = disperse ? dispersion_->diffusivity(nut_[a]) : 0;
 
-    // poreWater unsaturated (the run-time path only): the interface
-    // pressure and the wetting front (Description)
+    // poreWater unsaturated (the run-time path only): the wetting front
+    // (Description)
     const bool unsatScene = !Fast && wetting_.size();
     const bool unsatA = unsatScene && wetting_[a] < 1;
-    vector interfacePressure(Zero);
     scalar wettingRate = 0, wetLengthNext = 0;
     scalar frontSpeed = 0, headScale = 0;
     vector up(Zero);
@@ -924,16 +908,9 @@ void Foam::SPH::mixtureCloud::mixtureRatesWith(const label a)
         const vector& gradW
     ) __attribute__((always_inline))
     {
-        if (unsatScene && !bIsWall)
+        if (unsatA && !bIsWall)
         {
-            const bool unsatB = wetting_[b] < 1;
-            if (unsatA != unsatB)
-            {
-                // The saturated particle's water pressure on both sides:
-                // the pair sum holds p_sat + 0, add the other p_sat
-                interfacePressure -= (Vb*(unsatA ? p_[b] : p_[a]))*gradW;
-            }
-            if (unsatA && !unsatB)
+            if (wetting_[b] >= 1)
             {
                 // Green-Ampt front from b: its head h_b - z_a lost over
                 // its wetted length plus the gap
@@ -1006,10 +983,7 @@ void Foam::SPH::mixtureCloud::mixtureRatesWith(const label a)
         [this](const label b) { return V_[b]; },
         sedimentTerms
     );
-    const vector pressureForce =
-        unsatScene
-      ? water.pressureFluid + water.pressureWall + interfacePressure
-      : water.pressureFluid + water.pressureWall;
+    const vector pressureForce = water.pressureFluid + water.pressureWall;
     if (unsatScene)
     {
         dwettingdt_[a] = wettingRate;

@@ -223,14 +223,23 @@ Description
     (1: unsaturated, 0: saturated; set with setFields like
     alpha.<sediment>; other values are an error; a particle without
     sediment is free water and always saturated) starts unsaturated:
-    - its pore pressure is atmospheric: its water pressure p = 0 (set after
-      the equation of state, updatePressure), so no hydrostatic or EOS
-      pressure of its own acts on its grains, no buoyancy, no seepage;
+    - its pore pressure starts atmospheric: its water at rho0, p = 0 (not
+      the hydrostatic pressure from its column's top,
+      sphCloud::setHydrostaticDensity), so the weight is not shared with a
+      pore pressure, no buoyancy, no seepage; after that the held water's
+      equation of state gives the pressure of the change of its pore
+      volume (undrained: compression raises it, dilation gives a suction).
+      Why not p = 0 always: without it the particles' volumes are held by
+      nothing below the compaction law's onset; the dam alone in air then
+      dilated to alpha^s 0.14 within 0.5 s, lost its contact stress and
+      ran out as a granular gas (crest 0.038 m at 1 s; a one-sided p =
+      max(EOS, 0): 0.027 m); with the held water's pressure it rests at
+      0.0715 m (doc/notes/unsat.md);
     - its pore water is held by the grains and moves with them (u^f = u^s,
       the drag's infinite-coupling limit): the particle moves as one body
       of its grains and its held water, the 2 x 2 drag solve replaced by
       the mixture's momentum
-          (m^s + m^f) u = m^f A^f + m^s A^s,    m = alpha rho per volume,
+          (m^f + m^s (1 + r)) u = m^f A^f + m^s A^s,  m = alpha rho per volume,
       with the sediment shear implicit as before (m^s r u on the left):
       the pressure, contact and shear forces act on the whole particle;
     - its weight is the particle's bulk weight (grains and held water),
@@ -241,12 +250,6 @@ Description
     - its contact packing is alpha^s as it stands (contactPacking
       referenceWater does not apply: the volume change of the particle is
       the skeleton's, its pore air gives way);
-    - at the interface with a saturated particle b the pair's water
-      pressure is the saturated particle's, 2 p_b (not p_b + 0): the free
-      water presses on the unsaturated body as on a wall (the total-stress
-      load of the reservoir on the dam's face, carried by its contact
-      stress), and the water does not flow into the body's particles.
-      The pair force stays antisymmetric (momentum conserved);
     - wetting (a sharp Green-Ampt front without suction head): each
       unsaturated particle a carries a wetting progress omega_a in [0, 1),
       advanced at
@@ -269,21 +272,24 @@ Description
       so sediment and water are conserved to round-off through it.
     Simplifications, all named: the held water is the particle's whole
     pore water (the bulk weight is the saturated one, as in the capillary
-    fringe of a sand, but without the suction's apparent cohesion; the
-    statics of a cohesionless heap do not depend on the weight's size);
-    no suction head in the front, no air pressure, no partial saturation
-    (a particle is unsaturated or saturated); the front's rate is the
-    largest over the neighbours (not a sum); the water pressure at the
-    interface is the saturated particle's (no pore-pressure gradient
-    inside the unsaturated particle); density diffusion does not act on
-    an unsaturated particle's own density (its water density is then the
-    tracer of its volume) but does on its saturated neighbours'; the wall
-    extrapolation of the water pressure and of P^s is unchanged (the
-    walls support an unsaturated particle's held water through the
-    hydrostatic term of the water pressure as before); the lithostatic
-    start counts only the sediment's layers (not the load of free water
-    standing on an unsaturated column) and each particle's rank uses its
-    own state's law; the wetting progress stays with the particle.
+    fringe of a sand; the statics of a cohesionless heap do not depend on
+    the weight's size); the held water is undrained: its pressure follows
+    the pore volume through the water's (artificial) equation of state,
+    so a dilated region keeps a suction and a compressed one a pressure
+    (about +-1.5 kPa in the dam alone at rest, the size of its contact
+    stress: an apparent cohesion/weakening that a drained dry sand would
+    not have; the air is not modelled, it neither drains nor resists);
+    no suction head in the front, no partial saturation (a particle is
+    unsaturated or saturated); the front's rate is the largest over the
+    neighbours (not a sum); density diffusion does not act on an
+    unsaturated particle's own density (its pressure has no hydrostatic
+    part for the diffusion's correction) but does on its saturated
+    neighbours'; the wall extrapolations of the water pressure and of P^s
+    are unchanged; the lithostatic start counts only the sediment's
+    layers (not the load of free water standing on an unsaturated column)
+    and each particle's rank uses its own state's law; the wetting
+    progress stays with the particle; a wetted particle's water keeps its
+    density (its pressure continues from the undrained one).
 
     A scene without a sediment phase (phases (water);) allocates none of
     the sediment fields and runs exactly the single-phase engine.
@@ -736,10 +742,6 @@ public:
         //- Number of per-particle fields this cloud allocated beyond the
         //  single-phase engine's
         label nSedimentFields() const;
-
-        //- The equation of state's pressure; 0 for the unsaturated
-        //  particles (atmospheric pore pressure)
-        virtual void updatePressure();
 
         //- The wetting progress omega (1 saturated; empty with poreWater
         //  saturated)
