@@ -320,3 +320,57 @@ TEST_CASE("poreWater: bad input stops with FatalIOError; saturated, named or not
     }
     CHECK(nDiffer == 0);
 }
+
+
+TEST_CASE("poreWater unsaturated: the wetting state is restarted exactly; a state without it stops the run", "[mixture][unsaturated][restart]")
+{
+    SECTION("a state written with the unsaturated pores")
+    {
+        // The ponded bed after 0.15 s: its top layer wetted, the rest not
+        SPHtest::testCase tc("test/cases/sedimentBed", "unsaturatedRestart");
+        setBed(tc, true);
+        autoPtr<SPH::sphCloud> first = tc.makeCloud();
+        tc.run(first.ref(), 0.15, [](const SPH::sphCloud&){});
+        first->writeState();
+        const SPH::mixtureCloud& a = asMixture(first.ref());
+        const scalarField wetting(a.wetting());
+        const scalarField alphaS(a.alphaS());
+        const label nUnsat = a.nUnsaturated();
+        REQUIRE(nUnsat > 0);
+        REQUIRE(nUnsat < a.nFluid());
+        first.clear();
+
+        autoPtr<SPH::sphCloud> second = tc.makeCloud();
+        REQUIRE(second->restarted());
+        const SPH::mixtureCloud& b = asMixture(second.ref());
+        REQUIRE(b.wetting().size() == wetting.size());
+        CHECK(max(mag(b.wetting() - wetting)) == 0);
+        CHECK(max(mag(b.alphaS() - alphaS)) == 0);
+        CHECK(b.nUnsaturated() == nUnsat);
+    }
+
+    SECTION("a state written without it")
+    {
+        SPHtest::testCase tc("test/cases/sedimentBed", "unsaturatedRestartNone");
+        autoPtr<SPH::sphCloud> first = tc.makeCloud();
+        tc.run(first.ref(), 0.002, [](const SPH::sphCloud&){});
+        first->writeState();
+        first.clear();
+
+        tc.sphProperties().set("poreWater", "unsaturated");
+        std::string msg;
+        try
+        {
+            tc.makeCloud();
+        }
+        catch (const Foam::error& e)
+        {
+            msg = e.message();
+        }
+        INFO(msg);
+        REQUIRE_FALSE(msg.empty());
+        CHECK(msg.find("poreWater unsaturated") != std::string::npos);
+        CHECK(msg.find("wetting.sediment") != std::string::npos);
+        CHECK(msg.find("missing") != std::string::npos);
+    }
+}

@@ -248,8 +248,8 @@ Description
           P^s(alpha_k) = |g| t [(rho^s - rho^f)(sum_{j<k} alpha_j
                          + alpha_k/2) + rho^f (k + 1/2)];
     - its contact packing is alpha^s as it stands (contactPacking
-      referenceWater does not apply: the volume change of the particle is
-      the skeleton's, its pore air gives way);
+      referenceWater does not apply: its water starts at rho0, without the
+      hydrostatic compression that referenceWater takes out);
     - wetting (a sharp Green-Ampt front without suction head): each
       unsaturated particle a carries a wetting progress omega_a in [0, 1),
       advanced at
@@ -262,7 +262,7 @@ Description
       when a is wetted) and k_a = (alpha^f_a)^2 rho0 |g|/beta(alpha^s_a, 0)
       the hydraulic conductivity of the cloud's own drag law at zero slip
       (Darcy's law of eq. 17 at rest: for the sand of the barrier dam,
-      Ergun's 1.7 mm/s).  v_ab is Darcy's front speed K i/n with the head
+      GidaspowErgunWenYu's Ergun branch, 1.7-1.8 mm/s).  v_ab is Darcy's front speed K i/n with the head
       lost over the wetted length: the front advances as sqrt(2 K H t/n)
       behind a head H, as Green and Ampt's (1911) without the suction
       head.  When omega_a reaches 1 the particle is saturated: its water
