@@ -38,10 +38,14 @@ Foam::scalar Foam::SPH::dragModels::WenYu::K
 {
     const scalar alphaF = boundedAlphaF(alphaS);
 
+    // Clear water (alpha^f = 1, most particles of a scene): pow(1, y) is
+    // exactly 1 (C99 F.9.4.4), so the call is skipped with the same result
+    const scalar voidage = alphaF == 1 ? scalar(1) : pow(alphaF, -3.65);
+
     return KfromCdRe
     (
         alphaS,
-        SchillerNaumann::CdRe(alphaF*Re(magUr))*pow(alphaF, -3.65)*alphaF
+        SchillerNaumann::CdRe(alphaF*Re(magUr))*voidage*alphaF
     );
 }
 

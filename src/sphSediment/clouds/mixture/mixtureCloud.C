@@ -466,6 +466,26 @@ void Foam::SPH::mixtureCloud::updateClosures()
     label nContact = 0;
     const scalar c0Sqr = sqr(eos_->c0());
 
+    // The walls' kernel pairs kept for the second wall pass (sized by one
+    // thread while the others start the fluid loop, whose closing barrier
+    // orders it before the first wall pass)
+    const bool keepWallPairs = stress_->active();
+    const labelList& start = search_.neighbourStart();
+    const label wallStart = start[nFluid_];
+    if (keepWallPairs)
+    {
+        #pragma omp single nowait
+        {
+            const label nSlots = start[n] - wallStart;
+            if (wallPairB_.size() < nSlots)
+            {
+                wallPairB_.setSize(nSlots);
+                wallPairW_.setSize(nSlots);
+            }
+            wallPairCount_.setSize(n - nFluid_);
+        }
+    }
+
     #pragma omp for schedule(dynamic, sphChunk)
     for (label a = 0; a < nFluid_; ++a)
     {
@@ -507,6 +527,16 @@ void Foam::SPH::mixtureCloud::updateClosures()
             sumPsW += Ps_[f]*Wwf;
             sumAlphaRW += (alphaS_[f]*Wwf)*rwf;
             sumUsW += Wwf*Us_[f];
+        }
+        if (keepWallPairs)
+        {
+            const label offset = start[w] - wallStart;
+            for (label k = 0; k < pairs.size(); ++k)
+            {
+                wallPairB_[offset + k] = pairs.b[k];
+                wallPairW_[offset + k] = pairs.f[k];
+            }
+            wallPairCount_[w - nFluid_] = pairs.size();
         }
         if (sumW > VSMALL)
         {
@@ -557,12 +587,14 @@ void Foam::SPH::mixtureCloud::updateClosures()
         #pragma omp for schedule(dynamic, sphChunk)
         for (label w = nFluid_; w < n; ++w)
         {
+            // The first wall pass's pairs, in its order
             scalar sumW = 0, sumMuW = 0;
-            gatherKernelPairs(w, nFluid_, false, pairs);
-            for (label k = 0; k < pairs.size(); ++k)
+            const label offset = start[w] - wallStart;
+            const label nPairs = wallPairCount_[w - nFluid_];
+            for (label k = offset; k < offset + nPairs; ++k)
             {
-                const label f = pairs.b[k];
-                const scalar Wwf = pairs.f[k];
+                const label f = wallPairB_[k];
+                const scalar Wwf = wallPairW_[k];
                 sumW += Wwf;
                 sumMuW += muS_[f]*Wwf;
             }
@@ -607,18 +639,58 @@ Foam::scalar Foam::SPH::mixtureCloud::skeletonShearRate(const label a) const
     // surface and melts the friction of the top layer.  The truncated
     // support is then corrected to first order, G = L^-1 G with
     // L = sum_b V_b gradW (x_b - x_a) (the identity for a full support).
-    tensor G(Zero), L(Zero);
+    //
+    // The skeleton's pairs (the walls and the fluid neighbours whose grains
+    // touch) are gathered first, so that the kernel is evaluated for them
+    // only; L and G are then summed in two passes (each sum over the same
+    // pairs in the same order as in one loop, bitwise equal: one loop
+    // carrying both tensors' 18 sums spills them to memory at every pair)
     kernelPairs& pairs = kernelScratch();
-    gatherKernelPairs(a, x_.size(), true, pairs);
+    {
+        const labelList& start = search_.neighbourStart();
+        const labelList& nbr = search_.neighbours();
+        const scalar r2Max = sqr(search_.radius());
+        const point& xa = x_[a];
+        const label nCandidates = start[a + 1] - start[a];
+        pairs.b.setSize(nCandidates);
+        pairs.rab.setSize(nCandidates);
+        pairs.r2.setSize(nCandidates);
+        label n = 0;
+        for (label k = start[a]; k < start[a + 1]; ++k)
+        {
+            const label b = nbr[k];
+            if (b < nFluid_ && alphaS_[b] < alphaContact) continue;
+            const vector rab = xa - x_[b];
+            const scalar r2 = magSqr(rab);
+            if (r2 < r2Max)
+            {
+                pairs.b[n] = b;
+                pairs.rab[n] = rab;
+                pairs.r2[n] = r2;
+                ++n;
+            }
+        }
+        pairs.b.setSize(n);
+        pairs.rab.setSize(n);
+        pairs.r2.setSize(n);
+        pairs.f.setSize(n);
+        kernel_->gradientFactors(n, pairs.r2.data(), pairs.f.data());
+    }
+
+    // L; V_b gradW kept in place of r_ab for G
+    tensor L(Zero);
     for (label k = 0; k < pairs.size(); ++k)
     {
-        const label b = pairs.b[k];
-        if (b < nFluid_ && alphaS_[b] < alphaContact) continue;
-
-        const vector& rab = pairs.rab[k];
-        const vector VgradW = V_[b]*pairs.f[k]*rab;
-        G += VgradW*(Us_[b] - Us_[a]);
+        const vector rab = pairs.rab[k];
+        const vector VgradW = V_[pairs.b[k]]*pairs.f[k]*rab;
         L -= VgradW*rab;
+        pairs.rab[k] = VgradW;
+    }
+    tensor G(Zero);
+    const vector usA = Us_[a];
+    for (label k = 0; k < pairs.size(); ++k)
+    {
+        G += pairs.rab[k]*(Us_[pairs.b[k]] - usA);
     }
 
     // The empty direction of a 2D case: identity in L, no strain in D
@@ -695,21 +767,26 @@ void Foam::SPH::mixtureCloud::mixtureRates(const label a)
     {
         if (stress)
         {
-            mixtureRatesWith<true, true>(a);
+            mixtureRatesWith<true, true, false>(a);
+        }
+        else if (alphaS_[a] == 0)
+        {
+            // Clear water (most particles of a scene)
+            mixtureRatesWith<true, false, true>(a);
         }
         else
         {
-            mixtureRatesWith<true, false>(a);
+            mixtureRatesWith<true, false, false>(a);
         }
     }
     else
     {
-        mixtureRatesWith<false, false>(a);
+        mixtureRatesWith<false, false, false>(a);
     }
 }
 
 
-template<bool Fast, bool Stress>
+template<bool Fast, bool Stress, bool Clear>
 void Foam::SPH::mixtureCloud::mixtureRatesWith(const label a)
 {
     const scalar rhoS = sediment_->rho();
@@ -773,7 +850,12 @@ void Foam::SPH::mixtureCloud::mixtureRatesWith(const label a)
 
         // Between two clear-water particles the flux is alpha^s w.gradW =
         // 0 (either form): not evaluated, sedFlux unchanged bitwise
-        if (conservative && !bIsWall && (alphaA != 0 || alphaS_[b] != 0))
+        // (Clear: alphaA is 0, the test of a's side compiled out)
+        if
+        (
+            conservative && !bIsWall
+         && ((!Clear && alphaA != 0) || alphaS_[b] != 0)
+        )
         {
             // w_a.gradW = -(u^f_a - u^s_a).gradW: the negated dot product,
             // exactly (IEEE negation commutes with the rounding)

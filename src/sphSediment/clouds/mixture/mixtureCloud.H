@@ -388,6 +388,15 @@ private:
         //  step (restored with the state after a failed check)
         FixedList<scalar, 3> closures0_;
 
+        //- updateClosures' scratch: the fluid neighbours within the
+        //  support and their kernel values of each wall particle w, from
+        //  the first wall pass (the extrapolated sediment state) for the
+        //  second (mu^s): at w's offset start[w] - start[nFluid] in the
+        //  neighbour list, wallPairCount_[w - nFluid] of them
+        labelList wallPairB_;
+        scalarField wallPairW_;
+        labelList wallPairCount_;
+
 
     // Private Member Functions
 
@@ -501,10 +510,12 @@ private:
         //- The rates with the pair loop compiled for the terms: Fast, the
         //  conservative form without turbulent dispersion, with (Stress)
         //  or without the contact stress terms of a; otherwise every term
-        //  chosen at run time (Stress unused).  The same operations in the
+        //  chosen at run time (Stress unused).  Clear: a holds no sediment
+        //  (alpha^s_a = 0; Fast without Stress only), its side of the
+        //  sediment-flux test compiled out.  The same operations in the
         //  same order either way (bitwise equal); the compiled-out terms'
         //  sums no longer crowd the pair loop's registers
-        template<bool Fast, bool Stress>
+        template<bool Fast, bool Stress, bool Clear>
         void mixtureRatesWith(const label a);
 
         //- Advance u^f, u^s through the drag exchange from their start
