@@ -486,9 +486,16 @@ void Foam::SPH::mixtureCloud::updateClosures()
         }
     }
 
+    // Planar in x-y (planarXY_): every particle at the first one's z and
+    // every fluid u^s without z component, exactly (counted off-plane
+    // otherwise, NaN included)
+    const scalar zPlane = n ? x_[0].z() : 0;
+    label nOffPlane = 0;
+
     #pragma omp for schedule(dynamic, sphChunk)
     for (label a = 0; a < nFluid_; ++a)
     {
+        if (!(x_[a].z() == zPlane && Us_[a].z() == 0)) ++nOffPlane;
         V_[a] = volume(a);
         const scalar alpha = alphaS_[a];
         const scalar packing = stress_->active() ? contactPacking(a) : 0;
@@ -508,10 +515,12 @@ void Foam::SPH::mixtureCloud::updateClosures()
             max(maxSound2, fastWaveSpeedSqr(c0Sqr, csSqr, alpha, rho_[a]/rhoS));
     }
 
-    // Walls: water volume, extrapolated sediment state
-    #pragma omp for schedule(dynamic, sphChunk)
+    // Walls: water volume, extrapolated sediment state (the reduction of
+    // nOffPlane below is this loop's closing barrier)
+    #pragma omp for schedule(dynamic, sphChunk) nowait
     for (label w = nFluid_; w < n; ++w)
     {
+        if (!(x_[w].z() == zPlane)) ++nOffPlane;
         V_[w] = m_[w]/rho_[w];
 
         scalar sumW = 0, sumAlphaW = 0, sumPsW = 0;
@@ -552,6 +561,14 @@ void Foam::SPH::mixtureCloud::updateClosures()
         }
     }
 
+    // The 2D case in the x-y plane as its particles stand (the walls' u^s,
+    // weighted means of the fluid's, have no z component either)
+    const bool planar =
+        nDim_ == 2 && mesh_.solutionD().z() < 0
+     && countReduction_.reduce(nOffPlane, plusOp<label>()) == 0;
+    #pragma omp master
+    planarXY_ = planar;
+
     // Sediment effective viscosity from the sediment shear rate
     if (stress_->active())
     {
@@ -569,7 +586,7 @@ void Foam::SPH::mixtureCloud::updateClosures()
             const bool needRate =
                 stress_->viscosityNeedsShearRate(alphaS_[a], Ps_[a])
              || (packing_.size() && contact);
-            const scalar magD = needRate ? skeletonShearRate(a) : 0;
+            const scalar magD = needRate ? skeletonShearRate(a, planar) : 0;
             muS_[a] = stress_->viscosity(alphaS_[a], Ps_[a], magD);
 
             // Dilatancy: the structural packing moves with the plastic
@@ -628,7 +645,11 @@ void Foam::SPH::mixtureCloud::updateClosures()
 }
 
 
-Foam::scalar Foam::SPH::mixtureCloud::skeletonShearRate(const label a) const
+Foam::scalar Foam::SPH::mixtureCloud::skeletonShearRate
+(
+    const label a,
+    const bool planar
+) const
 {
     const scalar alphaContact = stress_->alphaMinFriction();
 
@@ -678,19 +699,54 @@ Foam::scalar Foam::SPH::mixtureCloud::skeletonShearRate(const label a) const
     }
 
     // L; V_b gradW kept in place of r_ab for G
-    tensor L(Zero);
-    for (label k = 0; k < pairs.size(); ++k)
-    {
-        const vector rab = pairs.rab[k];
-        const vector VgradW = V_[pairs.b[k]]*pairs.f[k]*rab;
-        L -= VgradW*rab;
-        pairs.rab[k] = VgradW;
-    }
-    tensor G(Zero);
+    tensor G(Zero), L(Zero);
     const vector usA = Us_[a];
-    for (label k = 0; k < pairs.size(); ++k)
+    if (planar)
     {
-        G += pairs.rab[k]*(Us_[pairs.b[k]] - usA);
+        // The x-y components only: with r_ab and u^s exactly without z
+        // component the z row and column of both sums are +0 (terms +-0
+        // added to +0), the x-y entries the same operations: bitwise equal
+        // to the full tensors
+        scalar Lxx = 0, Lxy = 0, Lyx = 0, Lyy = 0;
+        for (label k = 0; k < pairs.size(); ++k)
+        {
+            const vector rab = pairs.rab[k];
+            const scalar VF = V_[pairs.b[k]]*pairs.f[k];
+            const scalar gx = VF*rab.x(), gy = VF*rab.y();
+            Lxx -= gx*rab.x();
+            Lxy -= gx*rab.y();
+            Lyx -= gy*rab.x();
+            Lyy -= gy*rab.y();
+            pairs.rab[k].x() = gx;
+            pairs.rab[k].y() = gy;
+        }
+        scalar Gxx = 0, Gxy = 0, Gyx = 0, Gyy = 0;
+        for (label k = 0; k < pairs.size(); ++k)
+        {
+            const vector& VgradW = pairs.rab[k];
+            const vector& usB = Us_[pairs.b[k]];
+            const scalar dx = usB.x() - usA.x(), dy = usB.y() - usA.y();
+            Gxx += VgradW.x()*dx;
+            Gxy += VgradW.x()*dy;
+            Gyx += VgradW.y()*dx;
+            Gyy += VgradW.y()*dy;
+        }
+        L.xx() = Lxx; L.xy() = Lxy; L.yx() = Lyx; L.yy() = Lyy;
+        G.xx() = Gxx; G.xy() = Gxy; G.yx() = Gyx; G.yy() = Gyy;
+    }
+    else
+    {
+        for (label k = 0; k < pairs.size(); ++k)
+        {
+            const vector rab = pairs.rab[k];
+            const vector VgradW = V_[pairs.b[k]]*pairs.f[k]*rab;
+            L -= VgradW*rab;
+            pairs.rab[k] = VgradW;
+        }
+        for (label k = 0; k < pairs.size(); ++k)
+        {
+            G += pairs.rab[k]*(Us_[pairs.b[k]] - usA);
+        }
     }
 
     // The empty direction of a 2D case: identity in L, no strain in D
@@ -752,41 +808,44 @@ Foam::scalar Foam::SPH::mixtureCloud::pairSedimentFlux
 }
 
 
-void Foam::SPH::mixtureCloud::mixtureRates(const label a)
+void Foam::SPH::mixtureCloud::mixtureRates
+(
+    const label a,
+    const bool fast,
+    const scalar alphaContact
+)
 {
     // Contact stresses act on the sediment of a only where its grains touch
     // (alpha^s >= alphaMinFriction, where the compaction law starts): a
     // clear-water particle next to the bed feels no push from it
-    const bool stress =
-        stress_->active() && alphaS_[a] >= stress_->alphaMinFriction();
-    if
-    (
-        conservation_ == conservationType::conservative
-     && !dispersion_->active()
-    )
+    // (alphaContact: alphaMinFriction, above 1 without a stress model)
+    const bool stress = alphaS_[a] >= alphaContact;
+    if (fast)
     {
         if (stress)
         {
-            mixtureRatesWith<true, true, false>(a);
+            mixtureRatesWith<true, true, false, false>(a);
         }
         else if (alphaS_[a] == 0)
         {
             // Clear water (most particles of a scene)
-            mixtureRatesWith<true, false, true>(a);
+            if (planarXY_) mixtureRatesWith<true, false, true, true>(a);
+            else mixtureRatesWith<true, false, true, false>(a);
         }
         else
         {
-            mixtureRatesWith<true, false, false>(a);
+            if (planarXY_) mixtureRatesWith<true, false, false, true>(a);
+            else mixtureRatesWith<true, false, false, false>(a);
         }
     }
     else
     {
-        mixtureRatesWith<false, false, false>(a);
+        mixtureRatesWith<false, false, false, false>(a);
     }
 }
 
 
-template<bool Fast, bool Stress, bool Clear>
+template<bool Fast, bool Stress, bool Clear, bool Planar>
 void Foam::SPH::mixtureCloud::mixtureRatesWith(const label a)
 {
     const scalar rhoS = sediment_->rho();
@@ -832,8 +891,24 @@ void Foam::SPH::mixtureCloud::mixtureRatesWith(const label a)
     ) __attribute__((always_inline))
     {
         const vector usB = bIsWall ? vector::zero : Us_[b];
-        const scalar slipDotGradW = slipA & gradW;
-        usAdvection += (Vb*slipDotGradW)*(usA - usB);
+        // Planar: without the z terms, +-0 for gradW and u^s without z
+        // component; the dot product then differs at most in the sign of
+        // a zero, which no sum below can tell (a sum started at +0 never
+        // becomes -0) -- bitwise equal sums
+        const scalar slipDotGradW =
+            Planar
+          ? slipA.x()*gradW.x() + slipA.y()*gradW.y()
+          : (slipA & gradW);
+        if (Planar)
+        {
+            const scalar c = Vb*slipDotGradW;
+            usAdvection.x() += c*(usA.x() - usB.x());
+            usAdvection.y() += c*(usA.y() - usB.y());
+        }
+        else
+        {
+            usAdvection += (Vb*slipDotGradW)*(usA - usB);
+        }
 
         if (!conservative)
         {
@@ -983,10 +1058,15 @@ void Foam::SPH::mixtureCloud::computeRates()
     updateClosures();
     updateEddyViscosity([this](const label b) { return V_[b]; });
 
+    const bool fast =
+        conservation_ == conservationType::conservative
+     && !dispersion_->active();
+    const scalar alphaContact =
+        stress_->active() ? stress_->alphaMinFriction() : GREAT;
     #pragma omp for schedule(dynamic, sphChunk) nowait
     for (label a = 0; a < nFluid_; ++a)
     {
-        mixtureRates(a);
+        mixtureRates(a, fast, alphaContact);
     }
     countWaterTerms();
     if (dispersion_->active())

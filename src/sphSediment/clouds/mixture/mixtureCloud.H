@@ -397,6 +397,12 @@ private:
         scalarField wallPairW_;
         labelList wallPairCount_;
 
+        //- This evaluation's particles lie in the x-y plane of a 2D case
+        //  (one z, u^s without z component, exactly): the skeleton's
+        //  strain rate and the pair loop's sediment terms then sum their
+        //  x-y components only (bitwise the same; updateClosures)
+        bool planarXY_ = false;
+
 
     // Private Member Functions
 
@@ -500,23 +506,34 @@ private:
 
         //- Magnitude sqrt(2 D:D) of the deviatoric strain rate of the
         //  grain skeleton at fluid particle a: from the neighbours whose
-        //  grains touch (and the walls) only, first-order corrected
-        scalar skeletonShearRate(const label a) const;
+        //  grains touch (and the walls) only, first-order corrected;
+        //  planar: the x-y components only (planarXY_)
+        scalar skeletonShearRate(const label a, const bool planar) const;
 
         //- Rates of fluid particle a with sediment: mixtureRatesWith for
-        //  the scene's and the particle's terms
-        void mixtureRates(const label a);
+        //  the scene's terms (fast: the conservative form without
+        //  dispersion; alphaContact: the alpha^s from which the contact
+        //  stresses act) and the particle's
+        void mixtureRates
+        (
+            const label a,
+            const bool fast,
+            const scalar alphaContact
+        );
 
         //- The rates with the pair loop compiled for the terms: Fast, the
         //  conservative form without turbulent dispersion, with (Stress)
         //  or without the contact stress terms of a; otherwise every term
         //  chosen at run time (Stress unused).  Clear: a holds no sediment
         //  (alpha^s_a = 0; Fast without Stress only), its side of the
-        //  sediment-flux test compiled out.  The same operations in the
-        //  same order either way (bitwise equal); the compiled-out terms'
-        //  sums no longer crowd the pair loop's registers
-        template<bool Fast, bool Stress, bool Clear>
-        void mixtureRatesWith(const label a);
+        //  sediment-flux test compiled out.  Planar (Fast without Stress):
+        //  the scene is 2D in the x-y plane as its particles stand
+        //  (planarXY_), the sediment terms' z components left out.  The
+        //  same operations in the same order either way (bitwise equal);
+        //  the compiled-out terms' sums no longer crowd the pair loop's
+        //  registers
+        template<bool Fast, bool Stress, bool Clear, bool Planar>
+        __attribute__((flatten)) void mixtureRatesWith(const label a);
 
         //- Advance u^f, u^s through the drag exchange from their start
         //  values
