@@ -600,9 +600,36 @@ void Foam::SPH::mixtureCloud::updateClosures()
     label nContact = 0;
     const scalar c0Sqr = sqr(eos_->c0());
 
+    // The walls' kernel pairs kept for the second wall pass (sized by one
+    // thread while the others start the fluid loop, whose closing barrier
+    // orders it before the first wall pass)
+    const bool keepWallPairs = stress_->active();
+    const labelList& start = search_.neighbourStart();
+    const label wallStart = start[nFluid_];
+    if (keepWallPairs)
+    {
+        #pragma omp single nowait
+        {
+            const label nSlots = start[n] - wallStart;
+            if (wallPairB_.size() < nSlots)
+            {
+                wallPairB_.setSize(nSlots);
+                wallPairW_.setSize(nSlots);
+            }
+            wallPairCount_.setSize(n - nFluid_);
+        }
+    }
+
+    // Planar in x-y (planarXY_): every particle at the first one's z and
+    // every fluid u^s without z component, exactly (counted off-plane
+    // otherwise, NaN included)
+    const scalar zPlane = n ? x_[0].z() : 0;
+    label nOffPlane = 0;
+
     #pragma omp for schedule(dynamic, sphChunk)
     for (label a = 0; a < nFluid_; ++a)
     {
+        if (!(x_[a].z() == zPlane && Us_[a].z() == 0)) ++nOffPlane;
         V_[a] = volume(a);
         const scalar alpha = alphaS_[a];
         const scalar packing = stress_->active() ? contactPacking(a) : 0;
@@ -622,10 +649,12 @@ void Foam::SPH::mixtureCloud::updateClosures()
             max(maxSound2, fastWaveSpeedSqr(c0Sqr, csSqr, alpha, rho_[a]/rhoS));
     }
 
-    // Walls: water volume, extrapolated sediment state
-    #pragma omp for schedule(dynamic, sphChunk)
+    // Walls: water volume, extrapolated sediment state (the reduction of
+    // nOffPlane below is this loop's closing barrier)
+    #pragma omp for schedule(dynamic, sphChunk) nowait
     for (label w = nFluid_; w < n; ++w)
     {
+        if (!(x_[w].z() == zPlane)) ++nOffPlane;
         V_[w] = m_[w]/rho_[w];
 
         scalar sumW = 0, sumAlphaW = 0, sumPsW = 0;
@@ -642,6 +671,16 @@ void Foam::SPH::mixtureCloud::updateClosures()
             sumAlphaRW += (alphaS_[f]*Wwf)*rwf;
             sumUsW += Wwf*Us_[f];
         }
+        if (keepWallPairs)
+        {
+            const label offset = start[w] - wallStart;
+            for (label k = 0; k < pairs.size(); ++k)
+            {
+                wallPairB_[offset + k] = pairs.b[k];
+                wallPairW_[offset + k] = pairs.f[k];
+            }
+            wallPairCount_[w - nFluid_] = pairs.size();
+        }
         if (sumW > VSMALL)
         {
             alphaS_[w] = sumAlphaW/sumW;
@@ -655,6 +694,14 @@ void Foam::SPH::mixtureCloud::updateClosures()
             Us_[w] = Zero;
         }
     }
+
+    // The 2D case in the x-y plane as its particles stand (the walls' u^s,
+    // weighted means of the fluid's, have no z component either)
+    const bool planar =
+        nDim_ == 2 && mesh_.solutionD().z() < 0
+     && countReduction_.reduce(nOffPlane, plusOp<label>()) == 0;
+    #pragma omp master
+    planarXY_ = planar;
 
     // Sediment effective viscosity from the sediment shear rate
     if (stress_->active())
@@ -673,7 +720,7 @@ void Foam::SPH::mixtureCloud::updateClosures()
             const bool needRate =
                 stress_->viscosityNeedsShearRate(alphaS_[a], Ps_[a])
              || (packing_.size() && contact);
-            const scalar magD = needRate ? skeletonShearRate(a) : 0;
+            const scalar magD = needRate ? skeletonShearRate(a, planar) : 0;
             muS_[a] = stress_->viscosity(alphaS_[a], Ps_[a], magD);
 
             // Dilatancy: the structural packing moves with the plastic
@@ -691,12 +738,14 @@ void Foam::SPH::mixtureCloud::updateClosures()
         #pragma omp for schedule(dynamic, sphChunk)
         for (label w = nFluid_; w < n; ++w)
         {
+            // The first wall pass's pairs, in its order
             scalar sumW = 0, sumMuW = 0;
-            gatherKernelPairs(w, nFluid_, false, pairs);
-            for (label k = 0; k < pairs.size(); ++k)
+            const label offset = start[w] - wallStart;
+            const label nPairs = wallPairCount_[w - nFluid_];
+            for (label k = offset; k < offset + nPairs; ++k)
             {
-                const label f = pairs.b[k];
-                const scalar Wwf = pairs.f[k];
+                const label f = wallPairB_[k];
+                const scalar Wwf = wallPairW_[k];
                 sumW += Wwf;
                 sumMuW += muS_[f]*Wwf;
             }
@@ -730,7 +779,11 @@ void Foam::SPH::mixtureCloud::updateClosures()
 }
 
 
-Foam::scalar Foam::SPH::mixtureCloud::skeletonShearRate(const label a) const
+Foam::scalar Foam::SPH::mixtureCloud::skeletonShearRate
+(
+    const label a,
+    const bool planar
+) const
 {
     const scalar alphaContact = stress_->alphaMinFriction();
 
@@ -741,18 +794,93 @@ Foam::scalar Foam::SPH::mixtureCloud::skeletonShearRate(const label a) const
     // surface and melts the friction of the top layer.  The truncated
     // support is then corrected to first order, G = L^-1 G with
     // L = sum_b V_b gradW (x_b - x_a) (the identity for a full support).
-    tensor G(Zero), L(Zero);
+    //
+    // The skeleton's pairs (the walls and the fluid neighbours whose grains
+    // touch) are gathered first, so that the kernel is evaluated for them
+    // only; L and G are then summed in two passes (each sum over the same
+    // pairs in the same order as in one loop, bitwise equal: one loop
+    // carrying both tensors' 18 sums spills them to memory at every pair)
     kernelPairs& pairs = kernelScratch();
-    gatherKernelPairs(a, x_.size(), true, pairs);
-    for (label k = 0; k < pairs.size(); ++k)
     {
-        const label b = pairs.b[k];
-        if (b < nFluid_ && alphaS_[b] < alphaContact) continue;
+        const labelList& start = search_.neighbourStart();
+        const labelList& nbr = search_.neighbours();
+        const scalar r2Max = sqr(search_.radius());
+        const point& xa = x_[a];
+        const label nCandidates = start[a + 1] - start[a];
+        pairs.b.setSize(nCandidates);
+        pairs.rab.setSize(nCandidates);
+        pairs.r2.setSize(nCandidates);
+        label n = 0;
+        for (label k = start[a]; k < start[a + 1]; ++k)
+        {
+            const label b = nbr[k];
+            if (b < nFluid_ && alphaS_[b] < alphaContact) continue;
+            const vector rab = xa - x_[b];
+            const scalar r2 = magSqr(rab);
+            if (r2 < r2Max)
+            {
+                pairs.b[n] = b;
+                pairs.rab[n] = rab;
+                pairs.r2[n] = r2;
+                ++n;
+            }
+        }
+        pairs.b.setSize(n);
+        pairs.rab.setSize(n);
+        pairs.r2.setSize(n);
+        pairs.f.setSize(n);
+        kernel_->gradientFactors(n, pairs.r2.data(), pairs.f.data());
+    }
 
-        const vector& rab = pairs.rab[k];
-        const vector VgradW = V_[b]*pairs.f[k]*rab;
-        G += VgradW*(Us_[b] - Us_[a]);
-        L -= VgradW*rab;
+    // L; V_b gradW kept in place of r_ab for G
+    tensor G(Zero), L(Zero);
+    const vector usA = Us_[a];
+    if (planar)
+    {
+        // The x-y components only: with r_ab and u^s exactly without z
+        // component the z row and column of both sums are +0 (terms +-0
+        // added to +0), the x-y entries the same operations: bitwise equal
+        // to the full tensors
+        scalar Lxx = 0, Lxy = 0, Lyx = 0, Lyy = 0;
+        for (label k = 0; k < pairs.size(); ++k)
+        {
+            const vector rab = pairs.rab[k];
+            const scalar VF = V_[pairs.b[k]]*pairs.f[k];
+            const scalar gx = VF*rab.x(), gy = VF*rab.y();
+            Lxx -= gx*rab.x();
+            Lxy -= gx*rab.y();
+            Lyx -= gy*rab.x();
+            Lyy -= gy*rab.y();
+            pairs.rab[k].x() = gx;
+            pairs.rab[k].y() = gy;
+        }
+        scalar Gxx = 0, Gxy = 0, Gyx = 0, Gyy = 0;
+        for (label k = 0; k < pairs.size(); ++k)
+        {
+            const vector& VgradW = pairs.rab[k];
+            const vector& usB = Us_[pairs.b[k]];
+            const scalar dx = usB.x() - usA.x(), dy = usB.y() - usA.y();
+            Gxx += VgradW.x()*dx;
+            Gxy += VgradW.x()*dy;
+            Gyx += VgradW.y()*dx;
+            Gyy += VgradW.y()*dy;
+        }
+        L.xx() = Lxx; L.xy() = Lxy; L.yx() = Lyx; L.yy() = Lyy;
+        G.xx() = Gxx; G.xy() = Gxy; G.yx() = Gyx; G.yy() = Gyy;
+    }
+    else
+    {
+        for (label k = 0; k < pairs.size(); ++k)
+        {
+            const vector rab = pairs.rab[k];
+            const vector VgradW = V_[pairs.b[k]]*pairs.f[k]*rab;
+            L -= VgradW*rab;
+            pairs.rab[k] = VgradW;
+        }
+        for (label k = 0; k < pairs.size(); ++k)
+        {
+            G += pairs.rab[k]*(Us_[pairs.b[k]] - usA);
+        }
     }
 
     // The empty direction of a 2D case: identity in L, no strain in D
@@ -814,37 +942,44 @@ Foam::scalar Foam::SPH::mixtureCloud::pairSedimentFlux
 }
 
 
-void Foam::SPH::mixtureCloud::mixtureRates(const label a)
+void Foam::SPH::mixtureCloud::mixtureRates
+(
+    const label a,
+    const bool fast,
+    const scalar alphaContact
+)
 {
     // Contact stresses act on the sediment of a only where its grains touch
     // (alpha^s >= alphaMinFriction, where the compaction law starts): a
     // clear-water particle next to the bed feels no push from it
-    const bool stress =
-        stress_->active() && alphaS_[a] >= stress_->alphaMinFriction();
-    if
-    (
-        conservation_ == conservationType::conservative
-     && !dispersion_->active()
-     && wetting_.empty()
-    )
+    // (alphaContact: alphaMinFriction, above 1 without a stress model)
+    const bool stress = alphaS_[a] >= alphaContact;
+    if (fast)
     {
         if (stress)
         {
-            mixtureRatesWith<true, true>(a);
+            mixtureRatesWith<true, true, false, false>(a);
+        }
+        else if (alphaS_[a] == 0)
+        {
+            // Clear water (most particles of a scene)
+            if (planarXY_) mixtureRatesWith<true, false, true, true>(a);
+            else mixtureRatesWith<true, false, true, false>(a);
         }
         else
         {
-            mixtureRatesWith<true, false>(a);
+            if (planarXY_) mixtureRatesWith<true, false, false, true>(a);
+            else mixtureRatesWith<true, false, false, false>(a);
         }
     }
     else
     {
-        mixtureRatesWith<false, false>(a);
+        mixtureRatesWith<false, false, false, false>(a);
     }
 }
 
 
-template<bool Fast, bool Stress>
+template<bool Fast, bool Stress, bool Clear, bool Planar>
 void Foam::SPH::mixtureCloud::mixtureRatesWith(const label a)
 {
     const scalar rhoS = sediment_->rho();
@@ -931,8 +1066,24 @@ void Foam::SPH::mixtureCloud::mixtureRatesWith(const label a)
         }
 
         const vector usB = bIsWall ? vector::zero : Us_[b];
-        const scalar slipDotGradW = slipA & gradW;
-        usAdvection += (Vb*slipDotGradW)*(usA - usB);
+        // Planar: without the z terms, +-0 for gradW and u^s without z
+        // component; the dot product then differs at most in the sign of
+        // a zero, which no sum below can tell (a sum started at +0 never
+        // becomes -0) -- bitwise equal sums
+        const scalar slipDotGradW =
+            Planar
+          ? slipA.x()*gradW.x() + slipA.y()*gradW.y()
+          : (slipA & gradW);
+        if (Planar)
+        {
+            const scalar c = Vb*slipDotGradW;
+            usAdvection.x() += c*(usA.x() - usB.x());
+            usAdvection.y() += c*(usA.y() - usB.y());
+        }
+        else
+        {
+            usAdvection += (Vb*slipDotGradW)*(usA - usB);
+        }
 
         if (!conservative)
         {
@@ -949,7 +1100,12 @@ void Foam::SPH::mixtureCloud::mixtureRatesWith(const label a)
 
         // Between two clear-water particles the flux is alpha^s w.gradW =
         // 0 (either form): not evaluated, sedFlux unchanged bitwise
-        if (conservative && !bIsWall && (alphaA != 0 || alphaS_[b] != 0))
+        // (Clear: alphaA is 0, the test of a's side compiled out)
+        if
+        (
+            conservative && !bIsWall
+         && ((!Clear && alphaA != 0) || alphaS_[b] != 0)
+        )
         {
             // w_a.gradW = -(u^f_a - u^s_a).gradW: the negated dot product,
             // exactly (IEEE negation commutes with the rounding)
@@ -1010,8 +1166,8 @@ void Foam::SPH::mixtureCloud::mixtureRatesWith(const label a)
       : rho_[a]*(water.continuity + dalphaSdt_[a]/alphaF) + water.diffusion;
     if (unsatA)
     {
-        // No pore water pressure to smooth: the density of the held water
-        // follows the particle's volume
+        // Without density diffusion: the held water's pressure has no
+        // hydrostatic part for the diffusion's correction to take out
         drhodt_[a] =
             conservative
           ? alphaF*rho_[a]*water.continuity
@@ -1110,10 +1266,18 @@ void Foam::SPH::mixtureCloud::computeRates()
     updateClosures();
     updateEddyViscosity([this](const label b) { return V_[b]; });
 
+    // The compiled pair loops: conservative form, no turbulent dispersion,
+    // no unsaturated pores (whose terms the run-time path evaluates)
+    const bool fast =
+        conservation_ == conservationType::conservative
+     && !dispersion_->active()
+     && wetting_.empty();
+    const scalar alphaContact =
+        stress_->active() ? stress_->alphaMinFriction() : GREAT;
     #pragma omp for schedule(dynamic, sphChunk) nowait
     for (label a = 0; a < nFluid_; ++a)
     {
-        mixtureRates(a);
+        mixtureRates(a, fast, alphaContact);
     }
     countWaterTerms();
     if (dispersion_->active())
