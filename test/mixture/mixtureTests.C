@@ -5,6 +5,7 @@
 #include "catch.hpp"
 #include "testCase.H"
 #include "mixtureCloud.H"
+#include "contactStressGradient.H"
 #include "volFields.H"
 #include "OFstream.H"
 #include "Map.H"
@@ -345,30 +346,6 @@ scalar bedSurface(const SPH::mixtureCloud& c, const scalar alphaBed)
     return sum/max(top.size(), 1);
 }
 
-//- Least-squares slope dP^s/dy and mean alpha^s over the particles with
-//  yLo < y < yHi
-Tuple2<scalar, scalar> sedimentStressGradient
-(
-    const SPH::mixtureCloud& c,
-    const scalar yLo,
-    const scalar yHi
-)
-{
-    scalar n = 0, sy = 0, sp = 0, syy = 0, syp = 0, sa = 0;
-    for (label i = 0; i < c.nFluid(); ++i)
-    {
-        const scalar y = c.x()[i].y();
-        if (y <= yLo || y >= yHi) continue;
-        const scalar p = c.Ps()[i];
-        n += 1; sy += y; sp += p; syy += y*y; syp += y*p; sa += c.alphaS()[i];
-    }
-    return Tuple2<scalar, scalar>
-    (
-        (n*syp - sy*sp)/(n*syy - sy*sy),
-        sa/n
-    );
-}
-
 } // End anonymous namespace
 
 
@@ -405,7 +382,7 @@ TEST_CASE("a packed bed under still water carries its submerged weight for 2 s",
     // The interior of the bed: away from the floor's and the surface's
     // truncated kernels
     const Tuple2<scalar, scalar> grad =
-        sedimentStressGradient(cloud, 0.2*depth, 0.7*depth);
+        SPHtest::contactStressGradient(cloud, 0.2*depth, 0.7*depth);
     const scalar submerged =
         (cloud.sediment().rho() - cloud.water().rho())*mag(cloud.g());
     const scalar expected = -grad.second()*submerged;

@@ -7,6 +7,7 @@
 #include "catch.hpp"
 #include "testCase.H"
 #include "mixtureCloud.H"
+#include "contactStressGradient.H"
 #include "dragModel.H"
 #include "volFields.H"
 #include <functional>
@@ -59,27 +60,6 @@ void setBed(SPHtest::testCase& tc, const bool waterAbove)
     });
     writeFlag(tc, [=](const point& c) { return c.y() < yBed ? 1.0 : 0.0; });
     tc.sphProperties().set("poreWater", "unsaturated");
-}
-
-//- Least-squares slope dP^s/dy and mean alpha^s of the particles with
-//  yLo < y < yHi
-Tuple2<scalar, scalar> contactStressGradient
-(
-    const SPH::mixtureCloud& c,
-    const scalar yLo,
-    const scalar yHi
-)
-{
-    scalar n = 0, sy = 0, sp = 0, syy = 0, syp = 0, sa = 0;
-    for (label i = 0; i < c.nFluid(); ++i)
-    {
-        const scalar y = c.x()[i].y();
-        if (y <= yLo || y >= yHi || c.alphaS()[i] <= 0) continue;
-        const scalar p = c.Ps()[i];
-        n += 1; sy += y; sp += p; syy += y*y; syp += y*p; sa += c.alphaS()[i];
-    }
-    const scalar slope = (n*syp - sy*sp)/max(n*syy - sy*sy, VSMALL);
-    return Tuple2<scalar, scalar>(slope, sa/max(n, scalar(1)));
 }
 
 //- Highest particle centre holding sediment
@@ -139,7 +119,7 @@ TEST_CASE("an unsaturated bed in air carries its bulk weight by contact stress, 
     );
 
     const Tuple2<scalar, scalar> grad =
-        contactStressGradient(cloud, 0.2*depth, 0.7*depth);
+        SPHtest::contactStressGradient(cloud, 0.2*depth, 0.7*depth);
     const scalar alpha = grad.second();
     const scalar g = mag(cloud.g());
     const scalar bulk =
