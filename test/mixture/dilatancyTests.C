@@ -4,6 +4,7 @@
 
 #include "catch.hpp"
 #include "testCase.H"
+#include "sphTestErrors.H"
 #include "mixtureCloud.H"
 #include "unitConversion.H"
 #include "coulombWedge.H"
@@ -328,15 +329,7 @@ TEST_CASE("dilatancy: the structural packing is restarted exactly; a state witho
         first.clear();
 
         withDilatancy(tc);
-        std::string msg;
-        try
-        {
-            tc.makeCloud();
-        }
-        catch (const Foam::error& e)
-        {
-            msg = e.message();
-        }
+        const std::string msg = SPHtest::errorOf([&]{ tc.makeCloud(); });
         INFO(msg);
         REQUIRE_FALSE(msg.empty());
         CHECK(msg.find("dilatancy PailhaPouliquen") != std::string::npos);

@@ -6,6 +6,7 @@
 
 #include "catch.hpp"
 #include "testCase.H"
+#include "sphTestErrors.H"
 #include "mixtureCloud.H"
 #include "contactStressGradient.H"
 #include "dragModel.H"
@@ -338,15 +339,7 @@ TEST_CASE("poreWater unsaturated: the wetting state is restarted exactly; a stat
         first.clear();
 
         tc.sphProperties().set("poreWater", "unsaturated");
-        std::string msg;
-        try
-        {
-            tc.makeCloud();
-        }
-        catch (const Foam::error& e)
-        {
-            msg = e.message();
-        }
+        const std::string msg = SPHtest::errorOf([&]{ tc.makeCloud(); });
         INFO(msg);
         REQUIRE_FALSE(msg.empty());
         CHECK(msg.find("poreWater unsaturated") != std::string::npos);

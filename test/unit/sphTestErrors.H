@@ -38,6 +38,23 @@ std::string ioErrorOf(const F& f)
 }
 
 
+
+//- Message of the fatal error (FatalError or FatalIOError) that f raises
+//  ("" if none)
+template<class F>
+std::string errorOf(const F& f)
+{
+    try
+    {
+        f();
+    }
+    catch (const Foam::error& e)
+    {
+        return e.message();
+    }
+    return "";
+}
+
 //- msg is a FatalIOError about constant/sphProperties naming every word
 inline void checkNames(const std::string& msg, const wordList& words)
 {
