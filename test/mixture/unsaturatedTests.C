@@ -9,6 +9,7 @@
 #include "sphTestErrors.H"
 #include "mixtureCloud.H"
 #include "contactStressGradient.H"
+#include "greenAmptFront.H"
 #include "dragModel.H"
 #include "volFields.H"
 #include <functional>
@@ -180,12 +181,13 @@ TEST_CASE("an unsaturated bed under ponded water is wetted at Green and Ampt's r
     // here from the phase dictionaries independently of the cloud, and n =
     // 1 - alpha.  The front is resolved by layers of dp, and a layer counts
     // as wetted once the front has crossed it: the wetted depth lies
-    // between L(t) - 2 dp and L(t) + 0.5 dp (the discrete front crosses
+    // between L(t) - dp and L(t) + 0.5 dp (the discrete front crosses
     // layer k at (n/(K H0)) dp^2 k(k+1)/2, the continuous one at
-    // (n/(K H0)) dp^2 k^2/2: a lag of up to 1.5 dp; measured 1.72 dp at
-    // 0.5 s, 18 of the 100 particles, the layers wetted unevenly across
-    // the tank's 10 columns; 0.9 dp with the first version's p = 0 in the
-    // unsaturated particles, doc/notes/unsat.md).  Fails for a front at
+    // (n/(K H0)) dp^2 k^2/2: a lag of about dp/2; measured 0.52 dp at
+    // 0.5 s, 30 of the 100 particles.  The bound was L - 2 dp while
+    // particles stalled just below saturation (the test below): 1.72 dp
+    // then, 18 particles, the layers wetted unevenly across the tank's 10
+    // columns; doc/notes/wet.md).  Fails for a front at
     // the unit-gradient speed K/n (no layer in 0.5 s, 3.5 dp short) or a
     // particle wetted on contact (the whole bed).  Across the switch nothing is transferred: the sediment volume
     // and the water mass stay to round-off.
@@ -242,12 +244,117 @@ TEST_CASE("an unsaturated bed under ponded water is wetted at Green and Ampt's r
         << wettedDepth << " m (" << nWetted << " of " << nUnsat0
         << " particles; deepest wetted layer's bottom " << deepest
         << " m)");
-    CHECK(wettedDepth >= L - 2*dp);
+    CHECK(wettedDepth >= L - dp);
     CHECK(wettedDepth <= L + 0.5*dp);
     CHECK(cloud.nUnsaturated() > 0);
     CHECK(std::abs(cloud.sedimentVolume()/sediment0 - 1) < 1e-10);
     CHECK(std::abs(cloud.clippedVolume()/sediment0) < 1e-10);
     CHECK(std::abs(cloud.waterMass()/water0 - 1) < 1e-12);
+}
+
+
+TEST_CASE("the wetting progress crosses 1 in the step that takes it there: no particle stalls just below saturation", "[mixture][unsaturated]")
+{
+    // The ponded bed of the test above, 0.3 s with the symplectic scheme.
+    // A particle whose progress the predictor (half step) takes past 1 is
+    // saturated at mid-step; its rate must still be evaluated there, for
+    // the corrector integrates omega from its start value with the
+    // mid-step rate.  Without it (the mid-step rate 0) the corrector set
+    // omega back to its start value, below 1, at every step: the particle
+    // stayed unsaturated for good at omega just below 1 (in the barrier
+    // dam 18 of its 130 particles at 3 s, omega 0.99997 and the like,
+    // doc/notes/wet.md).  Here: no particle with 0 < omega < 1 keeps the
+    // same omega over 20 consecutive steps (a particle under a positive
+    // head gains dt d omega/dt > 0 every step), and by 0.3 s none is
+    // within 1e-3 of 1 without being saturated for more than 20 steps.
+    SPHtest::testCase tc("test/cases/sedimentBed", "unsaturatedNoStall");
+    setBed(tc, true);
+    autoPtr<SPH::sphCloud> cloudPtr = tc.makeCloud();
+    SPH::mixtureCloud& cloud = asMixture(cloudPtr.ref());
+    const scalar sediment0 = cloud.sedimentVolume();
+    const scalar water0 = cloud.waterMass();
+
+    // By particle id: omega at the last change and the steps since
+    Map<scalar> lastOmega;
+    Map<label> unchanged;
+    label longestStall = 0, nWettedIn = 0;
+    const label nUnsat0 = cloud.nUnsaturated();
+    tc.run
+    (
+        cloud,
+        0.3,
+        [&](const SPH::sphCloud&)
+        {
+            const scalarField& w = cloud.wetting();
+            for (label i = 0; i < cloud.nFluid(); ++i)
+            {
+                const label id = cloud.id()[i];
+                if (!(w[i] > 0 && w[i] < 1))
+                {
+                    unchanged.erase(id);
+                    continue;
+                }
+                if (lastOmega.found(id) && lastOmega[id] == w[i])
+                {
+                    const label n = ++unchanged(id, 0);
+                    longestStall = max(longestStall, n);
+                }
+                else
+                {
+                    unchanged.set(id, 0);
+                }
+                lastOmega.set(id, w[i]);
+            }
+        }
+    );
+    nWettedIn = nUnsat0 - cloud.nUnsaturated();
+    WARN("wetted " << nWettedIn << " of " << nUnsat0 << " particles in "
+        << tc.runTime().value() << " s; longest run of steps with an "
+        << "unchanged omega in (0, 1): " << longestStall);
+    REQUIRE(nWettedIn > 0);
+    CHECK(longestStall < 20);
+    CHECK(std::abs(cloud.sedimentVolume()/sediment0 - 1) < 1e-10);
+    CHECK(std::abs(cloud.waterMass()/water0 - 1) < 1e-12);
+}
+
+
+TEST_CASE("the Green-Ampt front rule: on the lattice the k-th particle wets as the front passes its far edge; an overlapping free-water neighbour wets no faster than one at dp", "[mixture][unsaturated][physics]")
+{
+    // greenAmptFront.H.  Green and Ampt without suction behind a head H
+    // (horizontal front, the head lost over the wetted length):
+    // t(L) = n L^2/(2 K H).  The rule on a chain of particles dp apart,
+    // each wetted from the previous one (the first from free water, L 0):
+    // t_k = sum_j (n/(K H)) (j dp) dp = (n dp^2/(K H)) k(k+1)/2, Green and
+    // Ampt's time for the front to pass the particle's far edge (k + 1/2)
+    // dp less (n dp^2/(K H))/8: checked to 1e-12 relative for k = 1..40.
+    const scalar K = 1.83e-3, n = 0.45, H = 0.12, dp = 0.01;
+    const scalar frontSpeed = K/n;
+    const scalar unit = n*sqr(dp)/(K*H);
+    scalar t = 0, L = 0;
+    for (label k = 1; k <= 40; ++k)
+    {
+        const scalar rate = SPH::greenAmptRate(frontSpeed, H, L, dp, dp);
+        t += 1/rate;
+        L += SPH::greenAmptCrossing(dp, dp);
+        const scalar edge = (k + 0.5)*dp;
+        const scalar tGA = n*sqr(edge)/(2*K*H);
+        CHECK(std::abs((tGA - t)/unit - 0.125) < 1e-12);
+    }
+    CHECK(std::abs(L - 40*dp) < 1e-15);
+
+    // The free-water neighbour pressed into the dry particle's cell
+    // (|r| < dp: in the barrier dam 45 % of the wetting events by free
+    // water) wets it at the lattice neighbour's rate, not as 1/|r|^2
+    // (four times as fast at 0.5 dp); beyond dp the rate falls with |r|
+    const scalar atDp = SPH::greenAmptRate(frontSpeed, 0.05, 0, dp, dp);
+    CHECK(SPH::greenAmptRate(frontSpeed, 0.05, 0, 0.5*dp, dp) == atDp);
+    CHECK(SPH::greenAmptRate(frontSpeed, 0.05, 0, 0.1*dp, dp) == atDp);
+    CHECK(SPH::greenAmptRate(frontSpeed, 0.05, 0, 1.5*dp, dp) < atDp);
+    CHECK(SPH::greenAmptRate(frontSpeed, 0.05, 0.02, dp, dp) < atDp);
+    CHECK(SPH::greenAmptCrossing(0.5*dp, dp) == dp);
+    // No wetting against the head
+    CHECK(SPH::greenAmptRate(frontSpeed, 0, 0, dp, dp) == 0);
+    CHECK(SPH::greenAmptRate(frontSpeed, -0.01, 0, dp, dp) == 0);
 }
 
 

@@ -3,6 +3,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "mixtureCloud.H"
+#include "greenAmptFront.H"
 #include "sphDictionaryChecks.H"
 #include "addToRunTimeSelectionTable.H"
 
@@ -994,9 +995,15 @@ void Foam::SPH::mixtureCloud::mixtureRatesWith(const label a)
     const scalar Da = disperse ? dispersion_->diffusivity(nut_[a]) : 0;
 
     // poreWater unsaturated (the run-time path only): the wetting front
-    // (Description)
+    // (Description).  Its rate is evaluated for a particle unsaturated now
+    // or at the start of the step: a stage of a multi-stage scheme that
+    // has taken omega past 1 (the symplectic predictor) must not zero the
+    // rate that the step's final stage integrates omega with from its start
+    // value, or the particle returns below 1 and stalls there for good
     const bool unsatScene = !Fast && wetting_.size();
-    const bool unsatA = unsatScene && wetting_[a] < 1;
+    const bool unsatA =
+        unsatScene
+     && (wetting_[a] < 1 || (wetting0_.size() && wetting0_[a] < 1));
     scalar wettingRate = 0, wetLengthNext = 0;
     scalar frontSpeed = 0, headScale = 0;
     vector up(Zero);
@@ -1049,18 +1056,15 @@ void Foam::SPH::mixtureCloud::mixtureRatesWith(const label a)
             {
                 // Green-Ampt front from b: its head h_b - z_a lost over
                 // its wetted length plus the gap
+                // (greenAmptFront.H: the crossing at least dp)
                 const scalar r = sqrt(pair.r2);
                 const scalar head = p_[b]*headScale - (up & pair.rab);
-                const scalar length = wetLength_[b] + r;
-                if (head > 0 && r > VSMALL)
+                const scalar rate =
+                    greenAmptRate(frontSpeed, head, wetLength_[b], r, dp_);
+                if (rate > wettingRate)
                 {
-                    const scalar rate =
-                        min(frontSpeed*head/(length*r), GREAT);
-                    if (rate > wettingRate)
-                    {
-                        wettingRate = rate;
-                        wetLengthNext = length;
-                    }
+                    wettingRate = rate;
+                    wetLengthNext = wetLength_[b] + greenAmptCrossing(r, dp_);
                 }
             }
         }

@@ -253,19 +253,31 @@ Description
     - wetting (a sharp Green-Ampt front without suction head): each
       unsaturated particle a carries a wetting progress omega_a in [0, 1),
       advanced at
-          d omega_a/dt = max_b v_ab/|r_ab|,
-          v_ab = (k_a/alpha^f_a) max(0, h_b - z_a)/(L_b + |r_ab|),
+          d omega_a/dt = max_b v_ab/l_ab,
+          v_ab = (k_a/alpha^f_a) max(0, h_b - z_a)/(L_b + l_ab),
+          l_ab = max(|r_ab|, dp)   (greenAmptFront.H),
       over its saturated fluid neighbours b, with h_b = p_b/(rho0 |g|) +
       z_b the neighbour's piezometric head (z along -g), L_b its wetted
       length (0 for the particles saturated at the start, free water
-      included; L_a = L_b + |r_ab| of the neighbour of the largest rate
-      when a is wetted) and k_a = (alpha^f_a)^2 rho0 |g|/beta(alpha^s_a, 0)
+      included; L_a = L_b + l_ab of the neighbour of the largest rate
+      when a is wetted), l_ab the distance the front crosses, at least the
+      particle's width (a free-water particle pressed into a dry
+      particle's cell does not wet it faster than one at dp: without the
+      bound its rate grew as 1/|r_ab|^2, measured in the barrier dam,
+      doc/notes/wet.md) and k_a = (alpha^f_a)^2 rho0 |g|/beta(alpha^s_a, 0)
       the hydraulic conductivity of the cloud's own drag law at zero slip
       (Darcy's law of eq. 17 at rest: for the sand of the barrier dam,
       GidaspowErgunWenYu's Ergun branch, 1.7-1.8 mm/s).  v_ab is Darcy's front speed K i/n with the head
       lost over the wetted length: the front advances as sqrt(2 K H t/n)
       behind a head H, as Green and Ampt's (1911) without the suction
-      head.  When omega_a reaches 1 the particle is saturated: its water
+      head (on the lattice the k-th particle behind the head wets as
+      Green and Ampt's front passes its far edge, less (n dp^2/(K H))/8).
+      The rate is evaluated for every particle unsaturated now or at the
+      start of the step, so that the final stage of a multi-stage scheme
+      integrates omega with its own stage's rate where an earlier stage
+      (the symplectic predictor) already took it past 1 (without this the
+      particle returned below 1 at every step and stalled there).
+      When omega_a reaches 1 the particle is saturated: its water
       pressure is then its equation of state's, the drag couples its two
       velocities again.  Nothing is transferred at the switch: the particle
       keeps its sediment volume s and water mass m^f (conservative form),
