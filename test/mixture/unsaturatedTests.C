@@ -167,32 +167,17 @@ scalar GreenAmptDepth
     return 0.5*(lo + hi);
 }
 
-} // End anonymous namespace
-
-
-TEST_CASE("an unsaturated bed under ponded water is wetted at Green and Ampt's rate, conserving sediment and water", "[mixture][unsaturated][conservation]")
+//- The ponded bed of the test below, 0.5 s with timeScheme scheme (empty:
+//  the case's): its wetted depth against Green and Ampt's, sediment and
+//  water conserved
+void checkPondedBed(const word& caseName, const word& scheme)
 {
-    // The bed of the test above under 0.04 m of still water, 0.5 s.  The
-    // free water enters from the top: the wetted depth (the wetted share
-    // of the bed's particles times the bed's depth: the infiltrated volume
-    // per unit area over n) follows Green and Ampt's sharp front
-    // under the head H0 = 0.04 m with the Darcy conductivity of the case's
-    // drag law at rest, K = (1 - alpha)^2 rho^f g/beta(alpha, 0), built
-    // here from the phase dictionaries independently of the cloud, and n =
-    // 1 - alpha.  The front is resolved by layers of dp, and a layer counts
-    // as wetted once the front has crossed it: the wetted depth lies
-    // between L(t) - dp and L(t) + 0.5 dp (the discrete front crosses
-    // layer k at (n/(K H0)) dp^2 k(k+1)/2, the continuous one at
-    // (n/(K H0)) dp^2 k^2/2: a lag of about dp/2; measured 0.52 dp at
-    // 0.5 s, 30 of the 100 particles.  The bound was L - 2 dp while
-    // particles stalled just below saturation (the test below): 1.72 dp
-    // then, 18 particles, the layers wetted unevenly across the tank's 10
-    // columns; doc/notes/wet.md).  Fails for a front at
-    // the unit-gradient speed K/n (no layer in 0.5 s, 3.5 dp short) or a
-    // particle wetted on contact (the whole bed).  Across the switch nothing is transferred: the sediment volume
-    // and the water mass stay to round-off.
-    SPHtest::testCase tc("test/cases/sedimentBed", "unsaturatedBedWetting");
+    SPHtest::testCase tc("test/cases/sedimentBed", caseName);
     setBed(tc, true);
+    if (!scheme.empty())
+    {
+        tc.sphProperties().set("timeScheme", scheme);
+    }
     autoPtr<SPH::sphCloud> cloudPtr = tc.makeCloud();
     SPH::mixtureCloud& cloud = asMixture(cloudPtr.ref());
 
@@ -239,7 +224,7 @@ TEST_CASE("an unsaturated bed under ponded water is wetted at Green and Ampt's r
     const scalar t = tc.runTime().value();
     const scalar L = GreenAmptDepth(t, K, 1 - alpha, H0);
 
-    WARN("K " << K << " m/s, alpha " << alpha << ", H0 " << H0
+    WARN((scheme.empty() ? word("symplectic") : scheme) << ": K " << K << " m/s, alpha " << alpha << ", H0 " << H0
         << " m: Green-Ampt depth " << L << " m at " << t << " s, wetted "
         << wettedDepth << " m (" << nWetted << " of " << nUnsat0
         << " particles; deepest wetted layer's bottom " << deepest
@@ -247,9 +232,46 @@ TEST_CASE("an unsaturated bed under ponded water is wetted at Green and Ampt's r
     CHECK(wettedDepth >= L - dp);
     CHECK(wettedDepth <= L + 0.5*dp);
     CHECK(cloud.nUnsaturated() > 0);
-    CHECK(std::abs(cloud.sedimentVolume()/sediment0 - 1) < 1e-10);
-    CHECK(std::abs(cloud.clippedVolume()/sediment0) < 1e-10);
+    // The sediment volume update is the only sink (its clipping at 0):
+    // what it clips is what the total lost, to round-off.  None clipped
+    // except under Verlet, whose two-step rate overshoots (measured: 1.4e-6
+    // of the total at 0.5 s, with and without the wetting carried,
+    // doc/notes/wet2.md): less than 1e-3 of one particle's sediment
+    CHECK
+    (
+        std::abs((cloud.sedimentVolume() + cloud.clippedVolume())/sediment0 - 1)
+      < 1e-10
+    );
+    const scalar clipBound = scheme == "Verlet" ? 1e-3/nBed : 1e-10;
+    CHECK(std::abs(cloud.clippedVolume()/sediment0) < clipBound);
     CHECK(std::abs(cloud.waterMass()/water0 - 1) < 1e-12);
+}
+
+} // End anonymous namespace
+
+
+TEST_CASE("an unsaturated bed under ponded water is wetted at Green and Ampt's rate, conserving sediment and water", "[mixture][unsaturated][conservation]")
+{
+    // The bed of the test above under 0.04 m of still water, 0.5 s.  The
+    // free water enters from the top: the wetted depth (the wetted share
+    // of the bed's particles times the bed's depth: the infiltrated volume
+    // per unit area over n) follows Green and Ampt's sharp front
+    // under the head H0 = 0.04 m with the Darcy conductivity of the case's
+    // drag law at rest, K = (1 - alpha)^2 rho^f g/beta(alpha, 0), built
+    // here from the phase dictionaries independently of the cloud, and n =
+    // 1 - alpha.  The front is resolved by layers of dp, and a layer counts
+    // as wetted once the front has crossed it: the wetted depth lies
+    // between L(t) - dp and L(t) + 0.5 dp (the discrete front crosses
+    // layer k at (n/(K H0)) dp^2 k(k+1)/2, the continuous one at
+    // (n/(K H0)) dp^2 k^2/2: a lag of about dp/2; measured 0.52 dp at
+    // 0.5 s, 30 of the 100 particles.  The bound was L - 2 dp while
+    // particles stalled just below saturation (the test below): 1.72 dp
+    // then, 18 particles, the layers wetted unevenly across the tank's 10
+    // columns; doc/notes/wet.md).  Fails for a front at
+    // the unit-gradient speed K/n (no layer in 0.5 s, 3.5 dp short) or a
+    // particle wetted on contact (the whole bed).  Across the switch nothing is transferred: the sediment volume
+    // and the water mass stay to round-off.
+    checkPondedBed("unsaturatedBedWetting", word::null);
 }
 
 
@@ -315,6 +337,130 @@ TEST_CASE("the wetting progress crosses 1 in the step that takes it there: no pa
     CHECK(longestStall < 20);
     CHECK(std::abs(cloud.sedimentVolume()/sediment0 - 1) < 1e-10);
     CHECK(std::abs(cloud.waterMass()/water0 - 1) < 1e-12);
+}
+
+
+namespace
+{
+
+//- The ponded bed with timeScheme scheme (verletSteps 7: Euler steps cross
+//  the restart), no output files (a case is never deleted: a Time closes
+//  the function-object library it loaded, which OpenFOAM cannot reload)
+SPHtest::testCase* pondedBedCase(const word& name, const word& scheme)
+{
+    auto* tc = new SPHtest::testCase("test/cases/sedimentBed", name);
+    setBed(*tc, true);
+    tc->sphProperties().set("timeScheme", scheme);
+    tc->sphProperties().set("verletSteps", 7);
+    tc->sphProperties().set("writeFormats", wordList());
+    return tc;
+}
+
+//- One step of the solver loop with the case's maxDeltaT
+void step(SPHtest::testCase& tc, SPH::sphCloud& cloud)
+{
+    const scalar maxDeltaT =
+        tc.runTime().controlDict().getOrDefault<scalar>("maxDeltaT", GREAT);
+    SPH::solveStep(tc.runTime(), cloud, maxDeltaT);
+}
+
+//- The names of the state fields of b that differ from a's (bitwise)
+std::string stateDifferences
+(
+    const SPH::mixtureCloud& a,
+    const SPH::mixtureCloud& b
+)
+{
+    std::string d;
+    if (a.x() != b.x()) d += " x";
+    if (a.u() != b.u()) d += " u";
+    if (a.rho() != b.rho()) d += " rho";
+    if (a.Us() != b.Us()) d += " Us";
+    if (a.alphaS() != b.alphaS()) d += " alphaS";
+    if (a.wetting() != b.wetting()) d += " wetting";
+    return d;
+}
+
+} // End anonymous namespace
+
+
+TEST_CASE("leapfrog and Verlet: the ponded bed wets at Green and Ampt's rate; the wetting rate is carried, a restart continues bitwise", "[mixture][unsaturated][timeScheme][restart]")
+{
+    // The wetting rate d omega/dt and the wetted length it hands on are
+    // left by an evaluation for the update: leapfrog and Verlet reuse an
+    // evaluation in the next step, so both are among the fields carried
+    // (rateFields, as coefficients: the last evaluation's, not combined)
+    // and written with the state.  Without them a restart lost them: the
+    // first step after it predicted omega with rate 0 and the wetted
+    // length 0.  (Combined as a rate, Verlet's 2 r^n - q^{n-1} of this
+    // switch-like rate blew the ponded bed up at 0.30 s: measured,
+    // doc/notes/wet2.md.)
+    //
+    // (1) The ponded bed of the symplectic test, under either scheme,
+    // wets within the same lattice lag of Green and Ampt's depth
+    // (L - dp .. L + 0.5 dp, 0.5 s); it holds with and without the carry
+    // (the rate there is evaluated every step): it guards the schemes'
+    // wetting, not the carry.
+    // (2) The carry: a state written the step before the first particle
+    // is wetted and continued 20 steps past it is the uninterrupted run
+    // bitwise, with dwettingdt and wetLengthNext in the state.  Without
+    // the carry the files are missing (both schemes) and, under leapfrog,
+    // the restarted run differs (x, u, rho, u^s, alpha^s, omega: its
+    // predictor does not wet the particle the uninterrupted one wets).
+    for (const word scheme : {"leapfrog", "Verlet"})
+    {
+        INFO(scheme);
+        SECTION(std::string(scheme) + ": Green and Ampt")
+        {
+            checkPondedBed(word("unsaturatedBedWetting_") + scheme, scheme);
+        }
+        SECTION(std::string(scheme) + ": restart")
+        {
+            SPHtest::testCase& tcA =
+                *pondedBedCase(word("unsaturatedCarryA_") + scheme, scheme);
+            autoPtr<SPH::sphCloud> a = tcA.makeCloud();
+            const label nUnsat0 = asMixture(a.ref()).nUnsaturated();
+            label firstWetted = -1, n = 0;
+            while (n < 20000 && (firstWetted < 0 || n < firstWetted + 20))
+            {
+                step(tcA, a.ref());
+                ++n;
+                if (firstWetted < 0 && asMixture(a.ref()).nUnsaturated() < nUnsat0)
+                {
+                    firstWetted = n;
+                }
+            }
+            REQUIRE(firstWetted > 1);
+            WARN(scheme << ": first particle wetted in step " << firstWetted
+                << " (t " << tcA.runTime().value() << " s at step " << n << ")");
+
+            SPHtest::testCase& tcB =
+                *pondedBedCase(word("unsaturatedCarryB_") + scheme, scheme);
+            autoPtr<SPH::sphCloud> b = tcB.makeCloud();
+            for (label i = 0; i < firstWetted - 1; ++i)
+            {
+                step(tcB, b.ref());
+            }
+            b->writeState();
+            const fileName dir
+            (
+                tcB.runTime().timePath()/"uniform/sphState/sphCloud"
+            );
+            CHECK(isFile(dir/"dwettingdt"));
+            CHECK(isFile(dir/"wetLengthNext"));
+            b.clear();
+
+            b = tcB.makeCloud();
+            REQUIRE(b->restarted());
+            CHECK(b->ratesValid());
+            for (label i = firstWetted - 1; i < n; ++i)
+            {
+                step(tcB, b.ref());
+            }
+            CHECK(stateDifferences(asMixture(a.ref()), asMixture(b.ref())) == "");
+            CHECK(asMixture(b.ref()).nUnsaturated() < nUnsat0);
+        }
+    }
 }
 
 

@@ -1322,6 +1322,20 @@ void Foam::SPH::mixtureCloud::rateFields(rateFieldRefs& f)
     f.coefficients.append(&beta_);
     f.coefficientNames.append("shearRate");
     f.coefficients.append(&shearRate_);
+    if (wetting_.size())
+    {
+        // poreWater unsaturated: the wetting rate and the wetted length a
+        // particle takes when the update saturates it, as the last
+        // evaluation left them (coefficients: carried to the next step and
+        // written with the state, not combined).  The rate jumps when a
+        // neighbour saturates; Verlet's two-step rate 2 r^n - q^{n-1} of it
+        // alternates (2R, 0, 2R, ...): the ponded bed blew up at 0.30 s
+        // with it (doc/notes/wet2.md)
+        f.coefficientNames.append("dwettingdt");
+        f.coefficients.append(&dwettingdt_);
+        f.coefficientNames.append("wetLengthNext");
+        f.coefficients.append(&wetLengthNext_);
+    }
 }
 
 

@@ -277,6 +277,13 @@ Description
       integrates omega with its own stage's rate where an earlier stage
       (the symplectic predictor) already took it past 1 (without this the
       particle returned below 1 at every step and stalled there).
+      The schemes that reuse an evaluation in the next step (leapfrog,
+      Verlet) carry the rate and the wetted length as the last evaluation
+      left them, and a written state holds them (a restart continues
+      bitwise): omega advances with the latest rate, not the scheme's
+      combination of two (Verlet's two-step rate 2 r^n - q^{n-1} of this
+      rate, which jumps as a neighbour saturates, alternates 2R, 0, 2R,
+      ...: the ponded bed of the tests blew up at 0.30 s with it).
       When omega_a reaches 1 the particle is saturated: its water
       pressure is then its equation of state's, the drag couples its two
       velocities again.  Nothing is transferred at the switch: the particle
