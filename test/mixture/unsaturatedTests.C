@@ -464,6 +464,84 @@ TEST_CASE("leapfrog and Verlet: the ponded bed wets at Green and Ampt's rate; th
 }
 
 
+TEST_CASE("saturated sand not connected to the free water does not wet the dry sand above it; its wetted length is the path from the free water", "[mixture][unsaturated][physics]")
+{
+    // The ponded bed with its bottom 3 layers saturated (y < 12 mm) under
+    // 7 dry layers, 0.5 s.  A saturated particle's wetted length is the
+    // shortest path from the free water through saturated particles
+    // (L_a = min_b (L_b + l_ab) inside the sand, 0 in free water): the
+    // saturated bottom is not connected to the free water, so its L grows
+    // without bound (by about dp a step) and it wets none of the dry sand
+    // above it; the dry layers wet from the top at Green and Ampt's rate,
+    // as the bed without the saturated bottom (the bound of the test
+    // above).  With L = 0 for every particle saturated at the start (the
+    // rule before: so the water carried into the barrier dam wetted as its
+    // face, doc/notes/wet2.md) the bottom kept L = 0.  The top's wetted
+    // particles: L within 10 % of k dp, k their layer from the top (the
+    // path's hops are at least dp, the layers a little closer after the
+    // lithostatic start's compaction: measured 0.976 .. 1.025).
+    SPHtest::testCase tc("test/cases/sedimentBed", "unsaturatedSaturatedBottom");
+    setBed(tc, true);
+    const scalar yBed = 0.04, yWet = 0.012;
+    writeFlag(tc, [=](const point& c) { return c.y() < yBed && c.y() > yWet ? 1.0 : 0.0; });
+    autoPtr<SPH::sphCloud> cloudPtr = tc.makeCloud();
+    SPH::mixtureCloud& cloud = asMixture(cloudPtr.ref());
+    const scalar dp = cloud.dp();
+    const label nDry0 = cloud.nUnsaturated();
+    REQUIRE(nDry0 > 0);
+
+    // Start state by particle id: saturated bottom, or layer from the top
+    const scalar surface = bedTop(cloud) + 0.5*dp;
+    Map<label> layer;
+    labelHashSet bottom;
+    for (label i = 0; i < cloud.nFluid(); ++i)
+    {
+        if (cloud.alphaS()[i] < 0.25) continue;
+        if (cloud.wetting()[i] >= 1) bottom.insert(cloud.id()[i]);
+        else layer.set(cloud.id()[i], round((surface - cloud.x()[i].y())/dp + 0.5));
+    }
+    REQUIRE(bottom.size() > 0);
+
+    tc.run(cloud, 0.5, [](const SPH::sphCloud&) {});
+
+    scalar minBottomL = GREAT, worstRatio = 1, bestRatio = 1;
+    label deepestWetted = 0;
+    for (label i = 0; i < cloud.nFluid(); ++i)
+    {
+        const label id = cloud.id()[i];
+        if (bottom.found(id))
+        {
+            minBottomL = min(minBottomL, cloud.wetLength()[i]);
+        }
+        else if (layer.found(id) && cloud.wetting()[i] >= 1)
+        {
+            const label k = layer[id];
+            deepestWetted = max(deepestWetted, k);
+            const scalar ratio = cloud.wetLength()[i]/(k*dp);
+            worstRatio = max(worstRatio, ratio);
+            bestRatio = min(bestRatio, ratio);
+        }
+    }
+    const label nWetted = nDry0 - cloud.nUnsaturated();
+    WARN("wetted " << nWetted << " of " << nDry0 << " dry particles, deepest"
+        << " layer " << deepestWetted << "; L/(k dp) of the wetted "
+        << bestRatio << " .. " << worstRatio << "; least L of the saturated"
+        << " bottom " << minBottomL << " m");
+    // The bottom's L: more than the dry sand above it (7 layers)
+    CHECK(minBottomL > 7*dp);
+    // Nothing wetted from below: only the top layers (Green and Ampt's
+    // 14.1 mm at 0.5 s, 3.5 dp: at most 4 layers of the 10 columns, no
+    // layer deeper than 5 of the 7)
+    // (measured without the path rule: 60 of the 70 wetted, down to
+    // layer 7, the bottom's L 0; with it 30, layer 3)
+    CHECK(nWetted > 0);
+    CHECK(nWetted <= 40);
+    CHECK(deepestWetted <= 5);
+    CHECK(bestRatio >= 0.9);
+    CHECK(worstRatio <= 1.1);
+}
+
+
 TEST_CASE("the Green-Ampt front rule: on the lattice the k-th particle wets as the front passes its far edge; an overlapping free-water neighbour wets no faster than one at dp", "[mixture][unsaturated][physics]")
 {
     // greenAmptFront.H.  Green and Ampt without suction behind a head H

@@ -373,7 +373,10 @@ void Foam::SPH::mixtureCloud::advanceWetting
     {
         if (start[i] >= 1)
         {
+            // Saturated: the wetted length of the last evaluation (the
+            // shortest path from the free water through saturated sand)
             wetting_[i] = 1;
+            wetLength_[i] = wetLengthNext_[i];
             continue;
         }
         const scalar omega = start[i] + dt*dwettingdt_[i];
@@ -1006,6 +1009,14 @@ void Foam::SPH::mixtureCloud::mixtureRatesWith(const label a)
      && (wetting_[a] < 1 || (wetting0_.size() && wetting0_[a] < 1));
     scalar wettingRate = 0, wetLengthNext = 0;
     scalar frontSpeed = 0, headScale = 0;
+    // A saturated particle: its wetted length relaxed to the shortest path
+    // through saturated neighbours, L_a = min_b (L_b + l_ab), if it is
+    // inside the sand (its alpha^s, or most of its fluid neighbours',
+    // at least alphaMinFriction); 0 outside (free water)
+    const bool relaxA = unsatScene && !unsatA;
+    const scalar alphaSand = stress_->alphaMinFriction();
+    scalar shortestPath = GREAT;
+    label nFluidNeighbours = 0, nSandNeighbours = 0;
     vector up(Zero);
     if (unsatA)
     {
@@ -1050,6 +1061,17 @@ void Foam::SPH::mixtureCloud::mixtureRatesWith(const label a)
         const vector& gradW
     ) __attribute__((always_inline))
     {
+        if (relaxA && !bIsWall)
+        {
+            ++nFluidNeighbours;
+            if (alphaS_[b] >= alphaSand) ++nSandNeighbours;
+            if (wetting_[b] >= 1)
+            {
+                const scalar L =
+                    wetLength_[b] + greenAmptCrossing(sqrt(pair.r2), dp_);
+                if (L < shortestPath) shortestPath = L;
+            }
+        }
         if (unsatA && !bIsWall)
         {
             if (wetting_[b] >= 1)
@@ -1147,6 +1169,13 @@ void Foam::SPH::mixtureCloud::mixtureRatesWith(const label a)
     if (unsatScene)
     {
         dwettingdt_[a] = wettingRate;
+        if (relaxA)
+        {
+            const bool inSand =
+                alphaS_[a] >= alphaSand
+             || 2*nSandNeighbours > nFluidNeighbours;
+            wetLengthNext = inSand ? shortestPath : 0;
+        }
         wetLengthNext_[a] = wetLengthNext;
     }
     const vector viscous = water.viscousFluid + water.viscousWall;

@@ -258,9 +258,17 @@ Description
           l_ab = max(|r_ab|, dp)   (greenAmptFront.H),
       over its saturated fluid neighbours b, with h_b = p_b/(rho0 |g|) +
       z_b the neighbour's piezometric head (z along -g), L_b its wetted
-      length (0 for the particles saturated at the start, free water
-      included; L_a = L_b + l_ab of the neighbour of the largest rate
-      when a is wetted), l_ab the distance the front crosses, at least the
+      length: the shortest path from the free water through saturated
+      particles, relaxed at every evaluation for each saturated particle,
+          L_a = min_b (L_b + l_ab)   (saturated neighbours b),
+      inside the sand (alpha^s_a, or the alpha^s of most of a's fluid
+      neighbours, at least alphaMinFriction), L_a = 0 outside it (free
+      water); a particle just wetted starts from L_b + l_ab of the
+      neighbour of the largest rate.  (With L = 0 for every particle
+      saturated at the start, water carried into a dry dam wetted its dry
+      neighbours as the dam's face would; saturated sand not connected to
+      the free water has no path: its L grows by about dp an evaluation
+      and it wets nothing.)  l_ab the distance the front crosses, at least the
       particle's width (a free-water particle pressed into a dry
       particle's cell does not wet it faster than one at dp: without the
       bound its rate grew as 1/|r_ab|^2, measured in the barrier dam,
@@ -793,6 +801,9 @@ public:
         //- The wetting progress omega (1 saturated; empty with poreWater
         //  saturated)
         const scalarField& wetting() const noexcept { return wetting_; }
+
+        //- The wetted length L (poreWater unsaturated; empty otherwise)
+        const scalarField& wetLength() const noexcept { return wetLength_; }
 
         //- Number of fluid particles with air in their pores
         label nUnsaturated() const;
