@@ -62,9 +62,10 @@ Foam::label Foam::SPH::singlePhaseCloud::pairModels() const
 }
 
 
+template<bool Planar>
 void Foam::SPH::singlePhaseCloud::fluidRates(const label a)
 {
-    const waterSums s = sumWaterTerms
+    const waterSums s = sumWaterTerms<Planar>
     (
         a,
         [this](const label b) { return volume_[b]; },
@@ -117,26 +118,53 @@ void Foam::SPH::singlePhaseCloud::wallRates()
 }
 
 
-void Foam::SPH::singlePhaseCloud::computeRates()
+bool Foam::SPH::singlePhaseCloud::updateVolumesPlanar()
 {
-    // Inside the evaluation's parallel region (sphCloud::evaluate): the
-    // particle volumes, then (a barrier) the eddy viscosity, then (a
-    // barrier) the fluid and the wall rates side by side
     const label n = x_.size();
     #pragma omp single
     volume_.setSize(n);
-    #pragma omp for schedule(dynamic, 8*sphChunk)
+
+    const scalar zPlane = n ? x_[0].z() : 0;
+    label nOffPlane = 0;
+    #pragma omp for schedule(dynamic, 8*sphChunk) nowait
     for (label i = 0; i < n; ++i)
     {
         volume_[i] = m_[i]/rho_[i];
+        const scalar uz = i < nFluid_ ? u_[i].z() : uWall_[i].z();
+        if (!(x_[i].z() == zPlane && uz == 0)) ++nOffPlane;
     }
+
+    // The reduction's barrier: every volume is set after it
+    const label nOff = countReduction_.reduce(nOffPlane, plusOp<label>());
+    return g_.z() == 0 && nOff == 0;
+}
+
+
+void Foam::SPH::singlePhaseCloud::computeRates()
+{
+    // Inside the evaluation's parallel region (sphCloud::evaluate): the
+    // particle volumes and the plane test, then (a barrier) the eddy
+    // viscosity, then (a barrier) the fluid and the wall rates side by side
+    const bool planar = updateVolumesPlanar();
 
     updateEddyViscosity([this](const label b) { return volume_[b]; });
 
-    #pragma omp for schedule(dynamic, sphChunk) nowait
-    for (label a = 0; a < nFluid_; ++a)
+    // Every thread has the same planar (a team reduction): the same loop
+    if (planar)
     {
-        fluidRates(a);
+        #pragma omp for schedule(dynamic, sphChunk) nowait
+        for (label a = 0; a < nFluid_; ++a)
+        {
+            fluidRates<true>(a);
+        }
+    }
+    else
+    {
+        #pragma omp for schedule(dynamic, sphChunk) nowait
+        for (label a = 0; a < nFluid_; ++a)
+        {
+            fluidRates<false>(a);
+        }
     }
     countWaterTerms();
 

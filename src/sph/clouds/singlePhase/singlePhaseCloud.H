@@ -115,9 +115,14 @@ protected:
 
         //- sumWaterTerms with the given kernel and models: their per-pair
         //  functions are inlined when the types are the final model
-        //  classes (the base classes: virtual calls)
+        //  classes (the base classes: virtual calls).  Planar: every pair
+        //  in the x-y plane (planarXY), r_ab, gradW, u_ab and the vector
+        //  sums taken over x and y only, with the models' XY functions
+        //  (final model classes only); the z components of the sums stay
+        //  +0, as the full sums of exact +-0 terms do
         template
         <
+            bool Planar,
             class Kernel,
             class Viscosity,
             class Diffusion,
@@ -142,7 +147,7 @@ protected:
         //  the sums add the pairs in the order of the neighbour list
         //  (ascending neighbour index) and skip its candidates beyond the
         //  support.
-        template<class Volume, class ExtraTerms>
+        template<bool Planar = false, class Volume, class ExtraTerms>
         inline waterSums sumWaterTerms
         (
             const label a,
@@ -150,8 +155,22 @@ protected:
             const ExtraTerms& extra
         ) const;
 
-        //- Rates of fluid particle a
+        //- Rates of fluid particle a (Planar: sumWaterTerms' planar pass)
+        template<bool Planar>
         void fluidRates(const label a);
+
+        //- Inside the evaluation's team: the particle volumes V = m/rho
+        //  (volume_) and whether the pairs lie in the x-y plane, exactly:
+        //  every particle at the first one's z, no z component of gravity,
+        //  of the fluid's velocity or of the walls' (uWall_); NaN counts as
+        //  off the plane.  Then the z terms of every pair sum are products
+        //  with an exact +-0: a sum started at +0 stays +0 whatever their
+        //  sign (in round-to-nearest a sum is -0 only if both terms are),
+        //  and the dot products differ at most in the sign of a zero, which
+        //  none of their uses (the sums, the >= 0 test of the artificial
+        //  viscosity) can tell: the planar pass gives the same doubles.
+        //  One barrier (the count's reduction) after the loop.
+        bool updateVolumesPlanar();
 
         //- Count one evaluation per fluid particle of the water terms
         //  (pressure, viscosity, density diffusion) of a pass of the rates

@@ -11,6 +11,153 @@
 #include "none.H"
 #include "MolteniColagrossi.H"
 #include "Fourtakas.H"
+#include <type_traits>
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace SPH
+{
+namespace planarPairs
+{
+
+// The pair loop's operations, full or over x and y only (Planar: every z
+// component of the operands is an exact zero, singlePhaseCloud::
+// updateVolumesPlanar)
+
+inline vector difference(const vector& a, const vector& b, std::false_type)
+{
+    return a - b;
+}
+
+inline vector difference(const vector& a, const vector& b, std::true_type)
+{
+    return vector(a.x() - b.x(), a.y() - b.y(), 0);
+}
+
+inline scalar dot(const vector& a, const vector& b, std::false_type)
+{
+    return a & b;
+}
+
+inline scalar dot(const vector& a, const vector& b, std::true_type)
+{
+    return a.x()*b.x() + a.y()*b.y();
+}
+
+inline scalar magSqr(const vector& a, std::false_type)
+{
+    return Foam::magSqr(a);
+}
+
+inline scalar magSqr(const vector& a, std::true_type)
+{
+    return a.x()*a.x() + a.y()*a.y();
+}
+
+inline vector scaled(const scalar s, const vector& a, std::false_type)
+{
+    return s*a;
+}
+
+inline vector scaled(const scalar s, const vector& a, std::true_type)
+{
+    return vector(s*a.x(), s*a.y(), 0);
+}
+
+//- sum += v (Planar: sum's z left as it is)
+inline void add(vector& sum, const vector& v, std::false_type)
+{
+    sum += v;
+}
+
+inline void add(vector& sum, const vector& v, std::true_type)
+{
+    sum.x() += v.x();
+    sum.y() += v.y();
+}
+
+//- sum -= s*v (Planar: sum's z left as it is)
+inline void subtractScaled
+(
+    vector& sum,
+    const scalar s,
+    const vector& v,
+    std::false_type
+)
+{
+    sum -= s*v;
+}
+
+inline void subtractScaled
+(
+    vector& sum,
+    const scalar s,
+    const vector& v,
+    std::true_type
+)
+{
+    sum.x() -= s*v.x();
+    sum.y() -= s*v.y();
+}
+
+template<class Viscosity>
+inline vector viscous
+(
+    const Viscosity& viscosity,
+    const sphPair& pair,
+    const scalar c0,
+    std::false_type
+)
+{
+    return viscosity.acceleration(pair, c0);
+}
+
+template<class Viscosity>
+inline vector viscous
+(
+    const Viscosity& viscosity,
+    const sphPair& pair,
+    const scalar c0,
+    std::true_type
+)
+{
+    return viscosity.accelerationXY(pair, c0);
+}
+
+template<class Diffusion>
+inline scalar diffusion
+(
+    const Diffusion& model,
+    const sphPair& pair,
+    const scalar rho0,
+    const scalar c0,
+    const vector& g,
+    std::false_type
+)
+{
+    return model.rate(pair, rho0, c0, g);
+}
+
+template<class Diffusion>
+inline scalar diffusion
+(
+    const Diffusion& model,
+    const sphPair& pair,
+    const scalar rho0,
+    const scalar c0,
+    const vector& g,
+    std::true_type
+)
+{
+    return model.rateXY(pair, rho0, c0, g);
+}
+
+} // End namespace planarPairs
+} // End namespace SPH
+} // End namespace Foam
+
 
 // * * * * * * * * * * * * * Protected Member Functions  * * * * * * * * * * //
 
@@ -59,6 +206,7 @@ void Foam::SPH::singlePhaseCloud::updateEddyViscosity(const Volume& volumeOf)
 
 template
 <
+    bool Planar,
     class Kernel,
     class Viscosity,
     class Diffusion,
@@ -100,11 +248,13 @@ Foam::SPH::singlePhaseCloud::sumWaterTermsWith
     pair.rhoA = rho_[a];
     label nPairs = 0;
 
+    const std::integral_constant<bool, Planar> xy{};
+
     for (label k = start[a]; k < start[a + 1]; ++k)
     {
         const label b = nbr[k];
-        pair.rab = xa - x_[b];
-        pair.r2 = magSqr(pair.rab);
+        pair.rab = planarPairs::difference(xa, x_[b], xy);
+        pair.r2 = planarPairs::magSqr(pair.rab, xy);
 
         // A candidate of the Verlet list beyond the support: no pair
         if (pair.r2 >= r2Max) continue;
@@ -119,43 +269,64 @@ Foam::SPH::singlePhaseCloud::sumWaterTermsWith
         pair.rhoB = rho_[b];
         pair.mB = Vb*rho_[b];
 
-        const vector gradW = pair.F*pair.rab;
+        const vector gradW = planarPairs::scaled(pair.F, pair.rab, xy);
 
         // Walls are at rest in the continuity equation
         if (bIsWall)
         {
-            s.continuity += Vb*(ua & gradW);
+            s.continuity += Vb*planarPairs::dot(ua, gradW, xy);
             scalar pWall = p_[b];
             if (pair.r2 < rContact2)
             {
                 pWall += pContact*(1 - r/rContact);
             }
-            s.pressureWall -= (Vb*(pa + pWall))*gradW;
+            planarPairs::subtractScaled
+            (
+                s.pressureWall, Vb*(pa + pWall), gradW, xy
+            );
         }
         else
         {
-            s.continuity += Vb*((ua - u_[b]) & gradW);
-            s.pressureFluid -= (Vb*(pa + p_[b]))*gradW;
+            s.continuity +=
+                Vb*planarPairs::dot(planarPairs::difference(ua, u_[b], xy), gradW, xy);
+            planarPairs::subtractScaled
+            (
+                s.pressureFluid, Vb*(pa + p_[b]), gradW, xy
+            );
         }
 
         if (!bIsWall || wallViscosity)
         {
-            pair.uab = ua - (bIsWall ? uWall_[b] : u_[b]);
-            vector viscous = viscosity.acceleration(pair, c0);
+            pair.uab =
+                planarPairs::difference(ua, bIsWall ? uWall_[b] : u_[b], xy);
+            vector viscous = planarPairs::viscous(viscosity, pair, c0, xy);
             if (turbulent)
             {
                 const scalar nutB = bIsWall ? nut_[a] : nut_[b];
                 const scalar nutAB = 0.5*(nut_[a] + nutB);
-                viscous +=
-                    (4*pair.mB*nutAB*pair.F*pair.r2
-                   /((pair.rhoA + pair.rhoB)*(pair.r2 + eta2)))*pair.uab;
+                planarPairs::add
+                (
+                    viscous,
+                    planarPairs::scaled
+                    (
+                        4*pair.mB*nutAB*pair.F*pair.r2
+                       /((pair.rhoA + pair.rhoB)*(pair.r2 + eta2)),
+                        pair.uab,
+                        xy
+                    ),
+                    xy
+                );
             }
-            (bIsWall ? s.viscousWall : s.viscousFluid) += viscous;
+            planarPairs::add
+            (
+                bIsWall ? s.viscousWall : s.viscousFluid, viscous, xy
+            );
         }
 
         if (diffuse && !bIsWall)
         {
-            s.diffusion += diffusion.rate(pair, rho0, c0, g_);
+            s.diffusion +=
+                planarPairs::diffusion(diffusion, pair, rho0, c0, g_, xy);
         }
 
         extra(b, bIsWall, pair, Vb, gradW);
@@ -166,7 +337,7 @@ Foam::SPH::singlePhaseCloud::sumWaterTermsWith
 }
 
 
-template<class Volume, class ExtraTerms>
+template<bool Planar, class Volume, class ExtraTerms>
 inline Foam::SPH::singlePhaseCloud::waterSums
 Foam::SPH::singlePhaseCloud::sumWaterTerms
 (
@@ -178,9 +349,10 @@ Foam::SPH::singlePhaseCloud::sumWaterTerms
     // The pair loop compiled for the case's kernel, viscosity and density
     // diffusion (pairModels_, set at construction), their per-pair
     // functions inlined; other models through their virtual functions
+    // (the full pass only: their XY functions are not virtual)
     #define sphWaterTermsCase(k, Kernel, v, Viscosity, d, Diffusion)          \
         case pairModelsCode(k, v, d):                                         \
-            return sumWaterTermsWith                                          \
+            return sumWaterTermsWith<Planar>                                  \
             (                                                                 \
                 static_cast<const kernels::Kernel&>(*kernel_),                \
                 static_cast<const viscosityModels::Viscosity&>(*viscosity_),  \
@@ -204,7 +376,7 @@ Foam::SPH::singlePhaseCloud::sumWaterTerms
         sphWaterTermsKernel(1, WendlandC2)
         sphWaterTermsKernel(2, quinticSpline)
         default:
-            return sumWaterTermsWith
+            return sumWaterTermsWith<false>
             (
                 *kernel_, *viscosity_, *densityDiffusion_, a, volumeOf, extra
             );

@@ -64,6 +64,17 @@ public:
             const scalar c0,
             const vector& g
         ) const;
+
+        //- The same rate for a pair in the x-y plane (r_ab with an
+        //  exact-zero z component; the pair loop's planar pass,
+        //  singlePhaseCloud)
+        inline scalar rateXY
+        (
+            const sphPair& pair,
+            const scalar rho0,
+            const scalar c0,
+            const vector& g
+        ) const;
 };
 
 } // End namespace densityDiffusionModels

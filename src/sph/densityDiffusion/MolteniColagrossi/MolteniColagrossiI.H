@@ -22,4 +22,18 @@ inline Foam::scalar Foam::SPH::densityDiffusionModels::MolteniColagrossi::rate
 }
 
 
+inline Foam::scalar
+Foam::SPH::densityDiffusionModels::MolteniColagrossi::rateXY
+(
+    const sphPair& pair,
+    const scalar rho0,
+    const scalar c0,
+    const vector& g
+) const
+{
+    // No vector product: rate() itself
+    return MolteniColagrossi::rate(pair, rho0, c0, g);
+}
+
+
 // ************************************************************************* //

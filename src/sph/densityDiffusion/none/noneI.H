@@ -19,4 +19,16 @@ inline Foam::scalar Foam::SPH::densityDiffusionModels::none::rate
 }
 
 
+inline Foam::scalar Foam::SPH::densityDiffusionModels::none::rateXY
+(
+    const sphPair&,
+    const scalar,
+    const scalar,
+    const vector&
+) const
+{
+    return 0;
+}
+
+
 // ************************************************************************* //

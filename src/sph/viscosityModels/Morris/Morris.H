@@ -50,6 +50,15 @@ public:
     // Member Functions
 
         virtual vector acceleration(const sphPair& pair, const scalar c0) const;
+
+        //- The same acceleration for a pair in the x-y plane (r_ab and
+        //  u_ab with exact-zero z components): the x-y sums only, z = 0
+        //  (the pair loop's planar pass, singlePhaseCloud)
+        inline vector accelerationXY
+        (
+            const sphPair& pair,
+            const scalar c0
+        ) const;
 };
 
 } // End namespace viscosityModels

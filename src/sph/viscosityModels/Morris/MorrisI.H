@@ -20,4 +20,16 @@ inline Foam::vector Foam::SPH::viscosityModels::Morris::acceleration
 }
 
 
+inline Foam::vector Foam::SPH::viscosityModels::Morris::accelerationXY
+(
+    const sphPair& pair,
+    const scalar
+) const
+{
+    const scalar k =
+        pair.mB*4*nu_*pair.r2*pair.F/((pair.rhoA + pair.rhoB)*(pair.r2 + eta2_));
+    return vector(k*pair.uab.x(), k*pair.uab.y(), 0);
+}
+
+
 // ************************************************************************* //
