@@ -389,15 +389,15 @@ void Foam::SPH::sphCloud::removeEscapedParticles()
 {
     const boundBox& bb = mesh_.bounds();
 
-    boolList keep(nFluid_, true);
+    // Element-wise and an integer count: the same on any thread count
+    boolList keep(nFluid_);
     label nOut = 0;
+    #pragma omp parallel for if (nFluid_ >= ompMinParticles_) \
+        schedule(static) reduction(+:nOut)
     for (label i = 0; i < nFluid_; ++i)
     {
-        if (!bb.contains(x_[i]))
-        {
-            keep[i] = false;
-            ++nOut;
-        }
+        keep[i] = bb.contains(x_[i]);
+        if (!keep[i]) ++nOut;
     }
 
     if (nOut)
@@ -602,9 +602,18 @@ void Foam::SPH::sphCloud::updateRates()
 
 void Foam::SPH::sphCloud::storeOldState()
 {
-    x0_ = x_;
-    u0_ = u_;
-    rho0_ = rho_;
+    // The copies shared out (element-wise: the same on any thread count)
+    const label n = x_.size();
+    x0_.setSize(n);
+    u0_.setSize(n);
+    rho0_.setSize(n);
+    #pragma omp parallel for if (n >= ompMinParticles_) schedule(static)
+    for (label i = 0; i < n; ++i)
+    {
+        x0_[i] = x_[i];
+        u0_[i] = u_[i];
+        rho0_[i] = rho_[i];
+    }
 }
 
 
@@ -612,19 +621,30 @@ void Foam::SPH::sphCloud::advanceFields(const scalar dt, const bool fromOld)
 {
     const vectorField& uStart = fromOld ? u0_ : u_;
     const scalarField& rhoStart = fromOld ? rho0_ : rho_;
+    const bool walls = wallBoundary_->evolvesWallDensity();
+    const label n = rho_.size();
 
-    for (label i = 0; i < nFluid_; ++i)
+    // Element-wise updates shared out: the same on any thread count
+    #pragma omp parallel if (n >= ompMinParticles_)
     {
-        u_[i] = uStart[i] + dt*dudt_[i];
-        rho_[i] = rhoStart[i] + dt*drhodt_[i];
-    }
-
-    if (wallBoundary_->evolvesWallDensity())
-    {
-        for (label i = nFluid_; i < rho_.size(); ++i)
+        #pragma omp for schedule(static) nowait
+        for (label i = 0; i < nFluid_; ++i)
         {
+            u_[i] = uStart[i] + dt*dudt_[i];
             rho_[i] = rhoStart[i] + dt*drhodt_[i];
         }
+        if (walls)
+        {
+            #pragma omp for schedule(static) nowait
+            for (label i = nFluid_; i < n; ++i)
+            {
+                rho_[i] = rhoStart[i] + dt*drhodt_[i];
+            }
+        }
+    }
+
+    if (walls)
+    {
         wallBoundary_->boundWallDensity(*this);
     }
 }
@@ -639,6 +659,7 @@ void Foam::SPH::sphCloud::advancePositions
 {
     const pointField& xStart = fromOld ? x0_ : x_;
 
+    #pragma omp parallel for if (nFluid_ >= ompMinParticles_) schedule(static)
     for (label i = 0; i < nFluid_; ++i)
     {
         const vector v = meanVelocity ? 0.5*(u_[i] + u0_[i]) : u_[i];

@@ -78,10 +78,15 @@ void blend
     {
         // An unallocated field (size 0) of both, or a field that changed
         // size since keepRates: nothing to blend with
+        #pragma omp single
         k = r;
         return;
     }
-    forAll(r, j)
+    // Inside blendRates' parallel region (element-wise: the same on any
+    // thread count)
+    const Foam::label n = r.size();
+    #pragma omp for schedule(static) nowait
+    for (Foam::label j = 0; j < n; ++j)
     {
         const Type rNew = r[j];
         r[j] = wNew*rNew + wKept*k[j];
@@ -107,13 +112,17 @@ void Foam::SPH::sphCloud::blendRates(const scalar wNew, const scalar wKept)
             << "blendRates called without keepRates in cloud " << name()
             << exit(FatalError);
     }
-    forAll(f.scalars, i)
+    // One parallel region for every field's blend
+    #pragma omp parallel if (x_.size() >= ompMinParticles_)
     {
-        blend(*f.scalars[i], keptScalarRates_[i], wNew, wKept);
-    }
-    forAll(f.vectors, i)
-    {
-        blend(*f.vectors[i], keptVectorRates_[i], wNew, wKept);
+        forAll(f.scalars, i)
+        {
+            blend(*f.scalars[i], keptScalarRates_[i], wNew, wKept);
+        }
+        forAll(f.vectors, i)
+        {
+            blend(*f.vectors[i], keptVectorRates_[i], wNew, wKept);
+        }
     }
 }
 
