@@ -385,19 +385,26 @@ void Foam::SPH::sphCloud::setHydrostaticDensity(const UList<labelVector>& ijk)
 }
 
 
-void Foam::SPH::sphCloud::removeEscapedParticles()
+void Foam::SPH::sphCloud::endStep()
 {
     const boundBox& bb = mesh_.bounds();
 
-    // Element-wise and an integer count: the same on any thread count
+    // One parallel region: the pressures, then the particles outside the
+    // mesh's box (element-wise and an integer count: the same on any
+    // thread count).  The pressure of every fluid particle is computed
+    // before the removal; compactFluid carries p_ with the particles kept
     boolList keep(nFluid_);
     label nOut = 0;
-    #pragma omp parallel for if (nFluid_ >= ompMinParticles_) \
-        schedule(static) reduction(+:nOut)
-    for (label i = 0; i < nFluid_; ++i)
+    #pragma omp parallel if (x_.size() >= ompMinParticles_)
     {
-        keep[i] = bb.contains(x_[i]);
-        if (!keep[i]) ++nOut;
+        updatePressure();
+
+        #pragma omp for schedule(static) reduction(+:nOut)
+        for (label i = 0; i < nFluid_; ++i)
+        {
+            keep[i] = bb.contains(x_[i]);
+            if (!keep[i]) ++nOut;
+        }
     }
 
     if (nOut)
@@ -750,11 +757,9 @@ void Foam::SPH::sphCloud::evolve(const scalar dt)
     {
         return;
     }
-    removeEscapedParticles();
-
-    // The state at the end of the step is consistent: p = p(rho)
-    #pragma omp parallel if (x_.size() >= ompMinParticles_)
-    updatePressure();
+    // The state at the end of the step is consistent: p = p(rho); the
+    // particles that left the domain removed
+    endStep();
 
     ++nSteps_;
     particleSteps_ += nFluid_;

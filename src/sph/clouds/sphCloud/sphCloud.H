@@ -459,8 +459,10 @@ protected:
         //- Hydrostatic initial density, column by column
         void setHydrostaticDensity(const UList<labelVector>& ijk);
 
-        //- Remove fluid particles that left the mesh's bounding box
-        void removeEscapedParticles();
+        //- End of a step that passed the checks: p = p(rho) of the fluid
+        //  particles, then the removal of those that left the mesh's
+        //  bounding box (one parallel region)
+        void endStep();
 
         //- Reorder the fluid particles by neighbour-search cell
         void reorderStorage();
