@@ -45,6 +45,13 @@ Foam::SPH::mixtureCloud::poreWaterNames
     { poreWaterType::unsaturated, "unsaturated" },
 });
 
+const Foam::Enum<Foam::SPH::mixtureCloud::dilutedContactType>
+Foam::SPH::mixtureCloud::dilutedContactNames
+({
+    { dilutedContactType::none, "none" },
+    { dilutedContactType::reaction, "reaction" },
+});
+
 const Foam::Enum<Foam::SPH::mixtureCloud::sedimentFluxType>
 Foam::SPH::mixtureCloud::sedimentFluxNames
 ({
@@ -124,6 +131,14 @@ Foam::SPH::mixtureCloud::mixtureCloud
         )
      == contactPackingType::referenceWater
     ),
+    dilutedReaction_
+    (
+        dilutedContactNames.getOrDefault
+        (
+            "dilutedContact", dict, dilutedContactType::none
+        )
+     == dilutedContactType::reaction
+    ),
     residualAlpha_(1e-6),
     clippedVolume_(0),
     maxSoundSpeed_(0),
@@ -165,6 +180,17 @@ Foam::SPH::mixtureCloud::mixtureCloud
                 << "    remove sedimentFlux, or set sedimentConservation"
                 << " conservative" << nl << exit(FatalIOError);
         }
+        if (dilutedReaction_ && !stress_->active())
+        {
+            // The reaction is that of the skeleton's contact stress: named
+            // without one it would do nothing without a word
+            FatalIOErrorInFunction(dict)
+                << "dilutedContact reaction in " << dict.name()
+                << " needs a sediment stress model, but sedimentStress is "
+                << stress_->type() << nl
+                << "    set dilutedContact none, or a sedimentStress model"
+                << nl << exit(FatalIOError);
+        }
         residualAlpha_ =
             getBoundedOrDefault(dict, "residualAlpha", 1e-6, 0, 0.1, false, true);
 
@@ -177,6 +203,10 @@ Foam::SPH::mixtureCloud::mixtureCloud
             << "    contactPacking "
             << (contactAtReferenceWater_ ? "referenceWater" : "compressedWater")
             << nl;
+        if (dilutedReaction_)
+        {
+            Info<< "    dilutedContact reaction" << nl;
+        }
 
         if (restarted())
         {
@@ -597,7 +627,7 @@ void Foam::SPH::mixtureCloud::updateClosures()
     // Fluid: volume, normal stress, drag, the fastest acoustic mode; shear
     // rate for mu^s
     scalar maxSound2 = 0, maxNu = 0, maxLambda = 0;
-    label nContact = 0;
+    label nContact = 0, nDiluted = 0;
     const scalar c0Sqr = sqr(eos_->c0());
 
     // The walls' kernel pairs kept for the second wall pass (sized by one
@@ -712,6 +742,7 @@ void Foam::SPH::mixtureCloud::updateClosures()
             // mixtureRates applies the contact stresses where grains touch
             const bool contact = alphaS_[a] >= stress_->alphaMinFriction();
             if (contact) ++nContact;
+            else if (dilutedReaction_ && alphaS_[a] > 0) ++nDiluted;
 
             // The shear rate (a neighbour pass) only where mu^s or the
             // packing rate depends on it: mu^s of a particle without
@@ -757,6 +788,10 @@ void Foam::SPH::mixtureCloud::updateClosures()
     maxNu = maxReduction_.reduce(maxNu, maxOp<scalar>());
     maxLambda = maxReduction_.reduce(maxLambda, maxOp<scalar>());
     nContact = countReduction_.reduce(nContact, plusOp<label>());
+    if (dilutedReaction_)
+    {
+        nDiluted = countReduction_.reduce(nDiluted, plusOp<label>());
+    }
     #pragma omp master
     {
         maxSoundSpeed_ = sqrt(maxSound2);
@@ -768,6 +803,10 @@ void Foam::SPH::mixtureCloud::updateClosures()
     if (stress_->active())
     {
         countEvaluations(termName("sedimentStress", stress_->type()), nContact);
+        if (dilutedReaction_)
+        {
+            countEvaluations(termName("dilutedContact", "reaction"), nDiluted);
+        }
         if (packing_.size())
         {
             countEvaluations
@@ -958,28 +997,34 @@ void Foam::SPH::mixtureCloud::mixtureRates
     {
         if (stress)
         {
-            mixtureRatesWith<true, true, false, false>(a);
+            mixtureRatesWith<true, true, false, false, false>(a);
         }
         else if (alphaS_[a] == 0)
         {
             // Clear water (most particles of a scene)
-            if (planarXY_) mixtureRatesWith<true, false, true, true>(a);
-            else mixtureRatesWith<true, false, true, false>(a);
+            if (planarXY_) mixtureRatesWith<true, false, true, true, false>(a);
+            else mixtureRatesWith<true, false, true, false, false>(a);
+        }
+        else if (dilutedReaction_ && alphaContact <= 1)
+        {
+            // Diluted sediment beside the skeleton (dilutedContact
+            // reaction): the contact pairs' reaction on its grains
+            mixtureRatesWith<true, false, false, false, true>(a);
         }
         else
         {
-            if (planarXY_) mixtureRatesWith<true, false, false, true>(a);
-            else mixtureRatesWith<true, false, false, false>(a);
+            if (planarXY_) mixtureRatesWith<true, false, false, true, false>(a);
+            else mixtureRatesWith<true, false, false, false, false>(a);
         }
     }
     else
     {
-        mixtureRatesWith<false, false, false, false>(a);
+        mixtureRatesWith<false, false, false, false, false>(a);
     }
 }
 
 
-template<bool Fast, bool Stress, bool Clear, bool Planar>
+template<bool Fast, bool Stress, bool Clear, bool Planar, bool Diluted>
 void Foam::SPH::mixtureCloud::mixtureRatesWith(const label a)
 {
     const scalar rhoS = sediment_->rho();
@@ -988,6 +1033,14 @@ void Foam::SPH::mixtureCloud::mixtureRatesWith(const label a)
         Fast
       ? Stress
       : stress_->active() && alphaS_[a] >= stress_->alphaMinFriction();
+    // dilutedContact reaction: a holds sediment below alphaMinFriction;
+    // the pairs with its skeleton neighbours push its grains (Description)
+    const bool diluted =
+        Fast
+      ? Diluted
+      : dilutedReaction_ && stress_->active() && !stress && alphaS_[a] > 0;
+    const scalar alphaContactMin =
+        diluted ? stress_->alphaMinFriction() : scalar(0);
     const bool conservative =
         Fast || conservation_ == conservationType::conservative;
     const bool disperse = !Fast && dispersion_->active();
@@ -1112,6 +1165,16 @@ void Foam::SPH::mixtureCloud::mixtureRatesWith(const label a)
             sedFlux += Vb*2*pairSedimentFlux(a, b, -slipDotGradW, gradW);
         }
 
+        if (diluted && !bIsWall && alphaS_[b] >= alphaContactMin)
+        {
+            // The reaction of the contact force of skeleton neighbour b on
+            // a's grains, the same pair force -V_a V_b (P^s_a + P^s_b)
+            // gradW that b's sum holds with the opposite sign; divided
+            // by alphaMinFriction rho^s below (a's grains take the share
+            // alpha^s_a/alphaMinFriction of it)
+            sedimentPressure -= (Vb*(Ps_[a] + Ps_[b]))*gradW;
+        }
+
         if (stress)
         {
             // The pair's contact force on the grains, -V_a V_b (P^s_a +
@@ -1178,7 +1241,10 @@ void Foam::SPH::mixtureCloud::mixtureRatesWith(const label a)
     // advanceVelocities applies
     // The contact stress terms per unit mass of a's grains: divided by
     // alpha^s_a rho^s (alpha^s_a >= alphaMinFriction where they act)
-    const scalar contactMass = max(alphaA, residualAlpha_)*rhoS;
+    // (dilutedContact reaction, a below it: by alphaMinFriction rho^s,
+    // the per-mass push bounded by that of a particle at the onset)
+    const scalar contactMass =
+        diluted ? alphaContactMin*rhoS : max(alphaA, residualAlpha_)*rhoS;
 
     dudt_[a] = pressureForce/rho_[a] + viscous/alphaF + g_;
     dUsdt_[a] =
@@ -1441,6 +1507,10 @@ Foam::wordList Foam::SPH::mixtureCloud::activeTerms() const
     if (stress_->active())
     {
         terms.append(termName("sedimentStress", stress_->type()));
+        if (dilutedReaction_)
+        {
+            terms.append(termName("dilutedContact", "reaction"));
+        }
     }
     if (stress_->dilatant())
     {

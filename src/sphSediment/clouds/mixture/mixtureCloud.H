@@ -44,6 +44,56 @@ Description
     gradW = 0 in a full support, and a compacted column's vertical face
     stood for a second (test/mixture "[face]" asserts the push).
 
+    Diluted sediment beside the skeleton (dilutedContact; default none,
+    then nothing below is evaluated and the cloud runs bitwise as without
+    it).  With none, the contact terms act on a's grains only where
+    alpha^s_a >= alphaMinFriction (Regularisations below): in the pair of a
+    skeleton particle b and a diluted neighbour a (0 < alpha^s_a <
+    alphaMinFriction) b's grains are pushed away from a by F_ba = -V_b V_a
+    (P^s_b + P^s_a) grad_b W, and a's grains get nothing -- the push per
+    unit grain mass jumps from the skeleton's to 0 where alpha^s crosses
+    alphaMinFriction.  twoPhaseEulerFoam (the side-by-side's reference,
+    pU/pEqn.H) adds the contact pressure to the sediment's face flux as
+        phiF = interpolate(rAU1 pPrime) snGrad(alpha1) |S_f|,
+    rAU1 ~ 1/(alpha1 rho1 / dt + K): the face coefficient is the mean of
+    the two cells' rAU1 pPrime, so at a face between a dense cell and a
+    dilute one (pPrime = 0 there) it is half the dense cell's, and the
+    face's velocity correction, divided by the dense cell's alpha, is
+    reconstructed into the sediment velocity of BOTH cells: the dilute
+    cell's sediment is pushed out of the dense one, which spreads the
+    face into the water as a current below alphaMinFriction
+    (doc/notes/sbs.md section 6).  dilutedContact reaction is the SPH
+    analogue, as a pair force: a diluted particle a sums the same pair
+    forces with its skeleton neighbours b (alpha^s_b >= alphaMinFriction,
+    fluid particles), the reactions -F_ba of the forces that b's sum
+    holds, and divides by alphaMinFriction rho^s instead of alpha^s_a
+    rho^s:
+        du^s_a/dt += -1/(alphaMinFriction rho^s)
+                      sum_{b: alpha^s_b >= alphaMinFriction} V_b (P^s_a +
+                      P^s_b) grad_a W_ab.
+    Properties: (i) the push per unit grain mass is continuous in
+    alpha^s_a at alphaMinFriction (above it, eq. 19's sum with P^s_a -> 0
+    there is the same sum divided by the same alpha^s), and bounded below
+    it by that of a particle at the onset, as the Eulerian face's
+    coefficient is bounded by the dense cell's 1/alpha; (ii) a's grains
+    take the share alpha^s_a/alphaMinFriction of the reaction: the pair's
+    grain momentum is conserved at the onset (as between two skeleton
+    particles) and, below it, in proportion to the grains the diluted
+    particle holds (a particle with a few grains in water cannot take the
+    whole contact force of a face: the full reaction divided by alpha^s_a
+    would accelerate them without bound as alpha^s_a -> 0); (iii) the
+    skeleton particles' terms are unchanged (bitwise), so the face fix
+    above and its consistency are kept.  Simplifications, all named: no
+    reaction on clear-water particles (alpha^s = 0: no grains) nor from
+    the walls (their extrapolated P^s supports the skeleton; it does not
+    push diluted grains off a wall); between diluted particles nothing
+    (P^s is 0 below the onset without a dilatancy; with one, the pair
+    sum includes P^s_a of the elastic packing as written); no shear
+    stress between a skeleton particle and a diluted one (the harmonic
+    mean of mu^s, 0 below the onset, as before); the Eulerian form's
+    implicit treatment (twoPhaseEulerFoam's implicitPhasePressure) is not
+    copied: the push is explicit like the skeleton's own.
+
     Regularisations (doc/model.md §9), all stated here:
     - the grain skeleton's strain rate (for mu^s) is taken over the
       neighbours whose grains touch, and the walls, with a first-order
@@ -342,6 +392,9 @@ Usage
                                         // bed's submerged weight
     contactPacking  compressedWater;    // or referenceWater: P^s at the
                                         // packing with the water at rho0
+    dilutedContact  none;               // or reaction: the skeleton's
+                                        // contact pairs push the grains
+                                        // of diluted neighbours too
     poreWater       saturated;          // or unsaturated: the particles
                                         // of unsaturated.<sediment> = 1
                                         // start with air in their pores
@@ -400,6 +453,11 @@ public:
     enum class contactPackingType { compressedWater, referenceWater };
     static const Enum<contactPackingType> contactPackingNames;
 
+    //- The contact stress on diluted sediment beside the skeleton
+    //  (Description: dilutedContact)
+    enum class dilutedContactType { none, reaction };
+    static const Enum<dilutedContactType> dilutedContactNames;
+
     //- The pore state of the sediment at the start (Description)
     enum class poreWaterType { saturated, unsaturated };
     static const Enum<poreWaterType> poreWaterNames;
@@ -425,6 +483,11 @@ private:
         //- contactPacking referenceWater: the compaction law at the
         //  packing of the particle's grains with its water at rho0
         bool contactAtReferenceWater_;
+
+        //- dilutedContact reaction: the grains of a particle below
+        //  alphaMinFriction take the reaction of its skeleton neighbours'
+        //  contact pairs
+        bool dilutedReaction_;
 
         //- Lower bound of alpha^s in divisions
         scalar residualAlpha_;
@@ -647,7 +710,10 @@ private:
         //  same operations in the same order either way (bitwise equal);
         //  the compiled-out terms' sums no longer crowd the pair loop's
         //  registers
-        template<bool Fast, bool Stress, bool Clear, bool Planar>
+        //  Diluted (Fast without Stress): dilutedContact reaction and a
+        //  holds sediment below alphaMinFriction, the reaction of its
+        //  skeleton neighbours' contact pairs on its grains summed.
+        template<bool Fast, bool Stress, bool Clear, bool Planar, bool Diluted>
         __attribute__((flatten)) void mixtureRatesWith(const label a);
 
         //- Advance u^f, u^s through the drag exchange from their start
