@@ -89,14 +89,16 @@ TEST_CASE("the skeleton's contact pairs push the sediment of diluted neighbours 
     // onset) and beyond.  Asserted:
     // - none: the strip's grains get no contact push (the non-drag
     //   sediment acceleration is 0 there: no gravity, no water pressure);
+    //   this is what fails without the option (the push below is 0);
     // - reaction: every fluid particle of the block and of the clear water
     //   has bitwise the acceleration of none (the skeleton's terms are
     //   unchanged); the strip's first column (distance dp/2 beyond the
     //   step of P^s at the face) is pushed away from the block by the
     //   kernel-smoothed step, P0 Wbar(dp/2)/(alphaMinFriction rho^s)
     //   (the lattice sum differs from the integral by 4 %: tolerance 10 %,
-    //   as in "[face]"); the strip's columns beyond the support (x > xHi +
-    //   2h) get nothing; the tangential push is 0 on the mid rows;
+    //   as in "[face]"); the strip's particles farther than the support
+    //   2h from the block's last column get nothing; the tangential push
+    //   is 0 on the mid rows;
     // - Newton's third law across the face with the share: the force on
     //   the strip's grains of its mid rows is alpha_d/alphaMinFriction
     //   times the reaction of the pairs that push the block's face
