@@ -102,7 +102,9 @@ Description
     - the contact stress terms (P^s, tau^s) act on the sediment of a
       particle only where alpha^s >= alphaMinFriction (grains in contact,
       where the compaction law starts); a clear-water particle next to the
-      bed feels no push from it;
+      bed feels no push from it (with dilutedContact reaction a diluted
+      particle takes the reaction of its skeleton neighbours' pairs,
+      above);
     - the drag term divides beta by max(alpha^s, residualAlpha); for
       alpha^s -> 0 the sediment velocity then relaxes to the water velocity
       plus the settling slip;
