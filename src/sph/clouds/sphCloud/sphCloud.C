@@ -385,18 +385,25 @@ void Foam::SPH::sphCloud::setHydrostaticDensity(const UList<labelVector>& ijk)
 }
 
 
-void Foam::SPH::sphCloud::removeEscapedParticles()
+void Foam::SPH::sphCloud::endStep()
 {
     const boundBox& bb = mesh_.bounds();
 
-    boolList keep(nFluid_, true);
+    // One parallel region: the pressures, then the particles outside the
+    // mesh's box (element-wise and an integer count: the same on any
+    // thread count).  The pressure of every fluid particle is computed
+    // before the removal; compactFluid carries p_ with the particles kept
+    boolList keep(nFluid_);
     label nOut = 0;
-    for (label i = 0; i < nFluid_; ++i)
+    #pragma omp parallel if (x_.size() >= ompMinParticles_)
     {
-        if (!bb.contains(x_[i]))
+        updatePressure();
+
+        #pragma omp for schedule(static) reduction(+:nOut)
+        for (label i = 0; i < nFluid_; ++i)
         {
-            keep[i] = false;
-            ++nOut;
+            keep[i] = bb.contains(x_[i]);
+            if (!keep[i]) ++nOut;
         }
     }
 
@@ -602,9 +609,18 @@ void Foam::SPH::sphCloud::updateRates()
 
 void Foam::SPH::sphCloud::storeOldState()
 {
-    x0_ = x_;
-    u0_ = u_;
-    rho0_ = rho_;
+    // The copies shared out (element-wise: the same on any thread count)
+    const label n = x_.size();
+    x0_.setSize(n);
+    u0_.setSize(n);
+    rho0_.setSize(n);
+    #pragma omp parallel for if (n >= ompMinParticles_) schedule(static)
+    for (label i = 0; i < n; ++i)
+    {
+        x0_[i] = x_[i];
+        u0_[i] = u_[i];
+        rho0_[i] = rho_[i];
+    }
 }
 
 
@@ -612,19 +628,30 @@ void Foam::SPH::sphCloud::advanceFields(const scalar dt, const bool fromOld)
 {
     const vectorField& uStart = fromOld ? u0_ : u_;
     const scalarField& rhoStart = fromOld ? rho0_ : rho_;
+    const bool walls = wallBoundary_->evolvesWallDensity();
+    const label n = rho_.size();
 
-    for (label i = 0; i < nFluid_; ++i)
+    // Element-wise updates shared out: the same on any thread count
+    #pragma omp parallel if (n >= ompMinParticles_)
     {
-        u_[i] = uStart[i] + dt*dudt_[i];
-        rho_[i] = rhoStart[i] + dt*drhodt_[i];
-    }
-
-    if (wallBoundary_->evolvesWallDensity())
-    {
-        for (label i = nFluid_; i < rho_.size(); ++i)
+        #pragma omp for schedule(static) nowait
+        for (label i = 0; i < nFluid_; ++i)
         {
+            u_[i] = uStart[i] + dt*dudt_[i];
             rho_[i] = rhoStart[i] + dt*drhodt_[i];
         }
+        if (walls)
+        {
+            #pragma omp for schedule(static) nowait
+            for (label i = nFluid_; i < n; ++i)
+            {
+                rho_[i] = rhoStart[i] + dt*drhodt_[i];
+            }
+        }
+    }
+
+    if (walls)
+    {
         wallBoundary_->boundWallDensity(*this);
     }
 }
@@ -639,6 +666,7 @@ void Foam::SPH::sphCloud::advancePositions
 {
     const pointField& xStart = fromOld ? x0_ : x_;
 
+    #pragma omp parallel for if (nFluid_ >= ompMinParticles_) schedule(static)
     for (label i = 0; i < nFluid_; ++i)
     {
         const vector v = meanVelocity ? 0.5*(u_[i] + u0_[i]) : u_[i];
@@ -729,11 +757,9 @@ void Foam::SPH::sphCloud::evolve(const scalar dt)
     {
         return;
     }
-    removeEscapedParticles();
-
-    // The state at the end of the step is consistent: p = p(rho)
-    #pragma omp parallel if (x_.size() >= ompMinParticles_)
-    updatePressure();
+    // The state at the end of the step is consistent: p = p(rho); the
+    // particles that left the domain removed
+    endStep();
 
     ++nSteps_;
     particleSteps_ += nFluid_;
