@@ -44,55 +44,22 @@ Description
     gradW = 0 in a full support, and a compacted column's vertical face
     stood for a second (test/mixture "[face]" asserts the push).
 
-    Diluted sediment beside the skeleton (dilutedContact; default none,
-    then nothing below is evaluated and the cloud runs bitwise as without
-    it).  With none, the contact terms act on a's grains only where
-    alpha^s_a >= alphaMinFriction (Regularisations below): in the pair of a
-    skeleton particle b and a diluted neighbour a (0 < alpha^s_a <
-    alphaMinFriction) b's grains are pushed away from a by F_ba = -V_b V_a
-    (P^s_b + P^s_a) grad_b W, and a's grains get nothing -- the push per
-    unit grain mass jumps from the skeleton's to 0 where alpha^s crosses
-    alphaMinFriction.  twoPhaseEulerFoam (the side-by-side's reference,
-    pU/pEqn.H) adds the contact pressure to the sediment's face flux as
-        phiF = interpolate(rAU1 pPrime) snGrad(alpha1) |S_f|,
-    rAU1 ~ 1/(alpha1 rho1 / dt + K): the face coefficient is the mean of
-    the two cells' rAU1 pPrime, so at a face between a dense cell and a
-    dilute one (pPrime = 0 there) it is half the dense cell's, and the
-    face's velocity correction, divided by the dense cell's alpha, is
-    reconstructed into the sediment velocity of BOTH cells: the dilute
-    cell's sediment is pushed out of the dense one, which spreads the
-    face into the water as a current below alphaMinFriction
-    (doc/notes/sbs.md section 6).  dilutedContact reaction is the SPH
-    analogue, as a pair force: a diluted particle a sums the same pair
-    forces with its skeleton neighbours b (alpha^s_b >= alphaMinFriction,
-    fluid particles), the reactions -F_ba of the forces that b's sum
-    holds, and divides by alphaMinFriction rho^s instead of alpha^s_a
-    rho^s:
+    Diluted sediment beside the skeleton (dilutedContact none | reaction;
+    default none, then nothing is evaluated and the cloud runs bitwise as
+    without it).  With none a diluted particle a (0 < alpha^s_a <
+    alphaMinFriction) beside the skeleton gets no contact push.  With
+    reaction it sums the reactions of its skeleton neighbours' pair forces,
+    divided by alphaMinFriction rho^s (not alpha^s_a rho^s: continuous at
+    the onset and bounded; the diluted grains take the share
+    alpha^s_a/alphaMinFriction of the reaction):
         du^s_a/dt += -1/(alphaMinFriction rho^s)
                       sum_{b: alpha^s_b >= alphaMinFriction} V_b (P^s_a +
-                      P^s_b) grad_a W_ab.
-    Properties: (i) the push per unit grain mass is continuous in
-    alpha^s_a at alphaMinFriction (above it, eq. 19's sum with P^s_a -> 0
-    there is the same sum divided by the same alpha^s), and bounded below
-    it by that of a particle at the onset, as the Eulerian face's
-    coefficient is bounded by the dense cell's 1/alpha; (ii) a's grains
-    take the share alpha^s_a/alphaMinFriction of the reaction: the pair's
-    grain momentum is conserved at the onset (as between two skeleton
-    particles) and, below it, in proportion to the grains the diluted
-    particle holds (a particle with a few grains in water cannot take the
-    whole contact force of a face: the full reaction divided by alpha^s_a
-    would accelerate them without bound as alpha^s_a -> 0); (iii) the
-    skeleton particles' terms are unchanged (bitwise), so the face fix
-    above and its consistency are kept.  Simplifications, all named: no
-    reaction on clear-water particles (alpha^s = 0: no grains) nor from
-    the walls (their extrapolated P^s supports the skeleton; it does not
-    push diluted grains off a wall); between diluted particles nothing
-    (P^s is 0 below the onset without a dilatancy; with one, the pair
-    sum includes P^s_a of the elastic packing as written); no shear
-    stress between a skeleton particle and a diluted one (the harmonic
-    mean of mu^s, 0 below the onset, as before); the Eulerian form's
-    implicit treatment (twoPhaseEulerFoam's implicitPhasePressure) is not
-    copied: the push is explicit like the skeleton's own.
+                      P^s_b) grad_a W_ab,
+    the SPH analogue of twoPhaseEulerFoam's face flux interpolate(rAU1
+    pPrime) snGrad(alpha1) |S_f|, which moves the dilute cell's sediment
+    too.  The skeleton's own terms are unchanged.  Simplifications: no
+    reaction on clear water or from walls, none between diluted particles,
+    no shear term, explicit (the derivation: doc/model.md §8.7).
 
     Regularisations (doc/model.md §9), all stated here:
     - the grain skeleton's strain rate (for mu^s) is taken over the
@@ -114,15 +81,10 @@ Description
     Drag and sediment shear (dragIntegration implicit, the default): the
     drag exchange between u^f and u^s and the sediment shear term, split as
     sum_b k_ab (u^s_b - u^s_a) with k_ab >= 0 (Cleary's form), are taken by
-    backward Euler in (u^f_a, u^s_a), the neighbours' u^s_b and the other
-    accelerations at their start values -- a 2 x 2 solve per particle:
-        (1 + p) u^f - p u^s = A^f,  -q u^f + (1 + q + r) u^s = A^s,
-    p = dt beta/(alpha^f rho^f), q = dt beta/(alpha^s rho^s),
-    r = dt sum_b k_ab/rho^s.  It is L-stable, so neither fine grains (stiff
-    drag) nor a large quasi-static sediment viscosity (nuMax, which is what
-    makes a slope below the friction angle stand) limit the time step; the
-    steady states are those of the equations.  dragIntegration explicit
-    integrates both explicitly and adds dt <= 0.5/lambda (drag,
+    backward Euler in (u^f_a, u^s_a) -- a 2 x 2 solve per particle,
+    L-stable, so neither fine grains nor a large quasi-static sediment
+    viscosity limit the time step (doc/model.md §8.9).  dragIntegration
+    explicit integrates both explicitly and adds dt <= 0.5/lambda (drag,
     lambda = beta/(alpha^f rho^f) + beta/(alpha^s rho^s)) and
     dt <= 0.125 h^2/nu^s (sediment viscosity).
 
@@ -133,45 +95,26 @@ Description
     antisymmetric flux between fluid particles (none through walls),
         ds_a/dt = -DeltaV_a sum_b DeltaV_b 2 F_ab,
     which keeps the total to round-off and never takes sediment from a
-    particle that has none.  With j_a = alpha^s_a (w_a.gradW),
-    w = u^s - u^f (the drift):
+    particle that has none, and keeps each particle's water mass m^f
+    constant (alpha^s = s/DeltaV, rho^f = m^f/(DeltaV - s): sediment moving
+    into a particle compresses its water).  With j_a = alpha^s_a
+    (w_a.gradW), w = u^s - u^f:
     - sedimentFlux Godunov (the default): Godunov's flux of the Kynch
-      sedimentation law between the two particles' states, F_ab =
-      min(j_a, j_b) if alpha^s_a < alpha^s_b, max(j_a, j_b) otherwise (ties
-      by particle id).  Sediment drifting onto a particle whose own grains
-      rest (a packed bed) stops there;
-    - sedimentFlux meanDrift: the upwind flux of the pair's mean drift,
-      F_ab = alpha^s_up (w_ab.gradW), w_ab = (w_a + w_b)/2, alpha^s_up that
-      of a if w_ab.gradW > 0 else of b.  The two agree where w_a = w_b;
-      where a loose particle's grains settle onto resting ones, meanDrift
-      still passes half their drift into the packed particle, which
-      over-compacts while the loose one empties: a slumped slope splits
-      into packed and clear-water particles, the latter rise through the
-      bed as buoyant pockets and the deposit liquefies (a 40 deg submerged
-      slope ran out to 9 deg; Godunov: 26.5 deg at rest).
+      sedimentation law, F_ab = min(j_a, j_b) if alpha^s_a < alpha^s_b,
+      max(j_a, j_b) otherwise (ties by particle id): sediment drifting onto
+      resting grains stops there;
+    - sedimentFlux meanDrift: the upwind flux of the pair's mean drift
+      (it over-compacts a packed particle under settling grains and
+      liquefies a slumped slope: doc/model.md §8.5).
     Naming sedimentFlux with sedimentConservation paper is an error.
-    (A central form (j_a + j_b) took sediment from clear water above a bed,
-    which the clip at 0 then turned into 0.3 % of the bed's volume in 2 s.)
-    The same form keeps each particle's water mass
-    m^f = (1 - alpha^s) rho^f DeltaV constant: eq. (16) advances the partial
-    water density (1 - alpha^s) rho^f, DeltaV = m^f/((1 - alpha^s) rho^f),
-    alpha^s = s/DeltaV and rho^f = m^f/(DeltaV - s) -- sediment moving into
-    a particle compresses its water, which is what makes the mixture volume
-    incompressible.  (Using eq. 18's rate in eq. 16 while s is advanced by
-    the flux would create or destroy water wherever the two rates differ.)
 
     Lithostatic initialisation (sedimentInitialisation lithostatic): every
     particle holding sediment gets the alpha^s at which the compaction law
     carries the submerged weight of the sediment above it in its lattice
-    column, layer by layer from the column's top (layers of thickness
-    t = dp along the vertical):
+    column, layer by layer from the column's top (layers t = dp thick):
         P^s(alpha_k) = (rho^s - rho^f)|g| t (sum_{j<k} alpha_j + alpha_k/2).
-    (Before: P^s(alpha_k) = alpha_k (rho^s - rho^f)|g| depth, which
-    overstates the overburden where alpha^s grows with depth: the packed
-    bed then started with dP^s/dz 12 % above its weight and, with the
-    pressure-scaled viscosity, stayed there.)  Simplification: a column is
-    taken as contiguous from its top (sediment below a gap counts the
-    gap as sediment).
+    Simplification: a column is taken as contiguous from its top (sediment
+    below a gap counts the gap as sediment); doc/model.md §8.12.
 
     Contact packing (contactPacking): the compaction law P^s(alpha^s) is
     evaluated at
@@ -180,25 +123,14 @@ Description
       equation of state;
     - referenceWater: the packing of the particle's grains with its water
       brought back to the reference density rho0 at the same masses,
-          alpha_c = alpha^s/(alpha^s + (1 - alpha^s) rho^f/rho0).
-    Why: the weakly compressible water (c0 = c0Coeff sqrt(g H), about 1 %
-    density change over the depth) changes alpha^s by alpha^s(1 - alpha^s)
-    dp/(rho0 c0^2) when its pressure changes by dp, and the compaction law
-    is steep: dP^s/dp = (dP^s/dalpha^s) alpha^s(1 - alpha^s)/(rho0 c0^2),
-    about 0.12 for a silted bed of alpha^s 0.55 under 0.3 m of water
-    (c0 17 m/s).  Where the pore pressure falls (the water above a bed
-    drains, the face of a released bed) the skeleton then loses contact
-    pressure and friction that it keeps with incompressible water, whose
-    pore-pressure change moves the total stress and not the grains' contact
-    stress (Terzaghi's effective stress; measured in the silted-reservoir
-    dam break: the bed at the gate 9-12 %, the sediment beyond it 13-19 %
-    below the contact pressure of its grains at the t = 0 water density,
-    doc/notes/silted.md).  The water's artificial compressibility is a
-    device for its pressure, not a deformation of the skeleton.  With
-    sedimentInitialisation lithostatic the lithostatic packing is then the
-    packing at the reference water density (alpha^s starts slightly
-    higher, by the hydrostatic compression of the water).  Simplification:
-    the water density of the particle itself, not a smoothed one.
+          alpha_c = alpha^s/(alpha^s + (1 - alpha^s) rho^f/rho0),
+      so that a pore-pressure change moves the total stress and not the
+      grains' contact stress (Terzaghi's effective stress; with the
+      compressedWater law the silted bed lost 9-19 % of its P^s where the
+      water pressure fell: doc/model.md §11.1, doc/notes/silted.md).
+    With sedimentInitialisation lithostatic the lithostatic packing is then
+    the packing at the reference water density.  Simplification: the water
+    density of the particle itself, not a smoothed one.
 
     Walls: the wall boundary model sets the water state; the sediment state
     of a wall particle is extrapolated from the fluid like the pressure
@@ -207,60 +139,26 @@ Description
 
     Dilatancy (the "dilatancy" entry, dilatancyModel.H; with sedimentStress
     muI or muIv): each fluid particle carries the structural packing
-    alpha_0 of its contact network (output packing.<sediment>), set at
-    the start to the initial alpha^s (alphaMinFriction where that is
-    lower) and advanced with the other fields at
+    alpha_0 of its contact network (output packing.<sediment>), advanced at
         D alpha_0/Dt = -alpha^s |D| tan(psi)
-    where alpha^s >= alphaMinFriction (0 elsewhere), |D| the skeleton's
-    shear rate below; the contact pressure is the compaction law of the
-    elastic packing, P^s = P_c(alpha^s - alpha_0 + alphaMinFriction), and
-    the friction mu(J) + tan(psi).  Simplification: alpha_0 stays with the
-    particle (the water), not with the grains' drift.  The lithostatic
-    initialisation then adds the elastic compaction that carries the
-    weight to the initial packing (the mean initial packing of the
-    sediment sets the law of the layers, exact for a uniform packing).
-    No pore-pressure term is added: the sediment leaving a dilating
-    particle leaves its water a larger volume (rho^f = m^f/(DeltaV - s)
-    falls), whose pressure gradient and the drag of the water drawn in
-    hold the grains (dilatancyModel.H, PailhaPouliquen.H).  Without a
-    dilatancy none of this is allocated or evaluated.
+    where alpha^s >= alphaMinFriction; the contact pressure is the
+    compaction law of the elastic packing, P^s = P_c(alpha^s - alpha_0 +
+    alphaMinFriction), the friction mu(J) + tan(psi) (doc/model.md §11.5).
+    Simplification: alpha_0 stays with the particle (the water), not with
+    the grains' drift.  No pore-pressure term is added: the mixture's
+    continuity and drag give it.  Without a dilatancy none of this is
+    allocated or evaluated.
 
-    Acoustic step limit (soundSpeed; doc/notes/steplimit.md): dt <= CFL
-    h/(c + |u|max), c the fastest linear wave of the equations above as the
-    cloud integrates them.  Linearised about a uniform state at rest
-    (alpha^s = alpha, water density rho^f, dP/drho^f = c0^2, K = dP^s/dalpha^s)
-    without the drag, the water mass m^f and the sediment volume s of the
-    conservative form (rho^f = m^f/(DeltaV - s); the paper form's eqs. 16
-    and 18 linearise to the same) and eqs. (17), (19) give for one Fourier
-    mode c^2 (u^f, u^s) = M (u^f, u^s),
-        M = | c0^2    c0^2 a              |   a = alpha/(1 - alpha),
-            | r c0^2  r c0^2 a + c_s^2    |   r = rho^f/rho^s,
-                                              c_s^2 = K/rho^s,
-    whose larger eigenvalue, with T = c0^2 (1 + r a) + c_s^2,
-        c^2 = T/2 + sqrt(T^2/4 - c0^2 c_s^2),
-    is the particle's speed; the largest over the fluid particles is used.
-    Both phases' pressure gradients are the same pair sum
-    sum_b V_b (P_a + P_b) gradW, and the water's continuity sum and the
-    sediment flux divergence the same symbol, so the discrete modes are
-    those of M times the SPH operators' symbol: the bound holds for the
-    discretisation as for the continuum.  c lies between max(c0, c_s)
-    (alpha -> 0: the two waves decouple) and sqrt(c0^2 (1 + r a) + c_s^2):
-    the pore water, 1 - alpha of the volume, is compressed also by the
-    grains that enter it, which stiffens it by 1 + r a (1.22 for sand at
-    alpha 0.55, with or without contact stress).  The sum c0 + c_s (the
-    limit before) overstates c where the skeleton is stiff and understates
-    it in loose sediment; sqrt(c0^2 + c_s^2) (parallel stiffnesses) misses
-    the factor 1 + r a: for the side-by-side's bed (alpha 0.55, c0 9.9,
-    c_s 4.7 m/s) the three give 14.6, 12.4 and 11.0 m/s, and with the
-    last the bed's modes would grow per step 1.7 times as fast as the
-    water's at the same CFL.  The drag couples u^f and u^s: with infinite
-    drag (u^f = u^s) c^2 = (c0^2 rho^f/(1 - alpha) + alpha rho^s c_s^2)/
-    (alpha rho^s + (1 - alpha) rho^f), never above the drag-free c
-    (sub-characteristic), and the leapfrog's growth per step with the
-    implicit drag of any strength stays at or below the water's at the
-    same CFL (doc/notes/steplimit/modes.py).  Simplifications: c0 is the
-    water's reference sound speed (Tait's slope at rho0, as in the
-    single-phase limit); |u|max is the water velocity's.
+    Acoustic step limit (soundSpeed): dt <= CFL h/(c + |u|max), c the
+    fastest linear wave of the mixture's equations as the cloud integrates
+    them (drag-free, about a uniform state at rest, a = alpha/(1 - alpha),
+    r = rho^f/rho^s, c_s^2 = K/rho^s, K = dP^s/dalpha^s):
+        c^2 = T/2 + sqrt(T^2/4 - c0^2 c_s^2),  T = c0^2 (1 + r a) + c_s^2,
+    the largest over the fluid particles.  The drag only slows the waves
+    (sub-characteristic).  Derivation, the discrete modes and the
+    comparison with c0 + c_s: doc/model.md §5.4, doc/notes/steplimit.md.
+    Simplifications: c0 is the water's reference sound speed; |u|max is
+    the water velocity's.
 
     Unsaturated pore state (poreWater unsaturated; default saturated, in
     which case nothing below is allocated or evaluated and the cloud runs
@@ -371,19 +269,10 @@ Description
     corrected rho^f changes the particle's volume DeltaV = s + m^f/rho^f
     and so alpha^s = s/DeltaV (s unchanged); where that would take alpha^s
     above alphaMax, rho^f keeps its value instead (nothing is clipped).
-    Why not a Taylor (or ALE-flux) correction of alpha^s: a Taylor step
-    alpha^s + delta r . grad alpha^s at fixed DeltaV creates sediment
-    wherever the shift points along grad alpha^s, and an ALE exchange of
-    the mixture between neighbours (upwind s and m^f fluxes
-    V_a V_b (delta r_a + delta r_b).grad W) conserves and bounds alpha^s
-    but exchanges volume too, DeltaV_a changing by about DeltaV_a
-    div(delta r) every step: driven by the shift's noise, the particle
-    volumes then random-walk apart.  Moving the particle with its contents
-    is the particle method's own transport (a particle is a parcel of
-    material): the shift displaces material by |delta r| <= maxShift dp per
-    step, the error that shifting makes for the single-phase mass too, and
-    it acts where the particle distribution is irregular, where the
-    representation's own error is of that size.
+    A Taylor or ALE-flux correction of alpha^s instead would create
+    sediment or let the particle volumes random-walk apart (doc/model.md
+    §6): moving the particle with its contents is the particle method's own
+    transport.
 
 Usage
     In constant/sphProperties (and the keywords of sphCloud):
