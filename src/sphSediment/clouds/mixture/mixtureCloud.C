@@ -403,7 +403,10 @@ void Foam::SPH::mixtureCloud::advanceWetting
     {
         if (start[i] >= 1)
         {
+            // Saturated: the wetted length of the last evaluation (the
+            // shortest path from the free water through saturated sand)
             wetting_[i] = 1;
+            wetLength_[i] = wetLengthNext_[i];
             continue;
         }
         const scalar omega = start[i] + dt*dwettingdt_[i];
@@ -1059,6 +1062,14 @@ void Foam::SPH::mixtureCloud::mixtureRatesWith(const label a)
      && (wetting_[a] < 1 || (wetting0_.size() && wetting0_[a] < 1));
     scalar wettingRate = 0, wetLengthNext = 0;
     scalar frontSpeed = 0, headScale = 0;
+    // A saturated particle: its wetted length relaxed to the shortest path
+    // through saturated neighbours, L_a = min_b (L_b + l_ab), if it is
+    // inside the sand (its alpha^s, or most of its fluid neighbours',
+    // at least alphaMinFriction); 0 outside (free water)
+    const bool relaxA = unsatScene && !unsatA;
+    const scalar alphaSand = stress_->alphaMinFriction();
+    scalar shortestPath = GREAT;
+    label nFluidNeighbours = 0, nSandNeighbours = 0;
     vector up(Zero);
     if (unsatA)
     {
@@ -1103,6 +1114,17 @@ void Foam::SPH::mixtureCloud::mixtureRatesWith(const label a)
         const vector& gradW
     ) __attribute__((always_inline))
     {
+        if (relaxA && !bIsWall)
+        {
+            ++nFluidNeighbours;
+            if (alphaS_[b] >= alphaSand) ++nSandNeighbours;
+            if (wetting_[b] >= 1)
+            {
+                const scalar L =
+                    wetLength_[b] + greenAmptCrossing(sqrt(pair.r2), dp_);
+                if (L < shortestPath) shortestPath = L;
+            }
+        }
         if (unsatA && !bIsWall)
         {
             if (wetting_[b] >= 1)
@@ -1210,6 +1232,13 @@ void Foam::SPH::mixtureCloud::mixtureRatesWith(const label a)
     if (unsatScene)
     {
         dwettingdt_[a] = wettingRate;
+        if (relaxA)
+        {
+            const bool inSand =
+                alphaS_[a] >= alphaSand
+             || 2*nSandNeighbours > nFluidNeighbours;
+            wetLengthNext = inSand ? shortestPath : 0;
+        }
         wetLengthNext_[a] = wetLengthNext;
     }
     const vector viscous = water.viscousFluid + water.viscousWall;
@@ -1388,6 +1417,20 @@ void Foam::SPH::mixtureCloud::rateFields(rateFieldRefs& f)
     f.coefficients.append(&beta_);
     f.coefficientNames.append("shearRate");
     f.coefficients.append(&shearRate_);
+    if (wetting_.size())
+    {
+        // poreWater unsaturated: the wetting rate and the wetted length a
+        // particle takes when the update saturates it, as the last
+        // evaluation left them (coefficients: carried to the next step and
+        // written with the state, not combined).  The rate jumps when a
+        // neighbour saturates; Verlet's two-step rate 2 r^n - q^{n-1} of it
+        // alternates (2R, 0, 2R, ...): the ponded bed blew up at 0.30 s
+        // with it (doc/notes/wet2.md)
+        f.coefficientNames.append("dwettingdt");
+        f.coefficients.append(&dwettingdt_);
+        f.coefficientNames.append("wetLengthNext");
+        f.coefficients.append(&wetLengthNext_);
+    }
 }
 
 

@@ -208,9 +208,17 @@ Description
           l_ab = max(|r_ab|, dp)   (greenAmptFront.H),
       over its saturated fluid neighbours b, with h_b = p_b/(rho0 |g|) +
       z_b the neighbour's piezometric head (z along -g), L_b its wetted
-      length (0 for the particles saturated at the start, free water
-      included; L_a = L_b + l_ab of the neighbour of the largest rate
-      when a is wetted), l_ab the distance the front crosses, at least the
+      length: the shortest path from the free water through saturated
+      particles, relaxed at every evaluation for each saturated particle,
+          L_a = min_b (L_b + l_ab)   (saturated neighbours b),
+      inside the sand (alpha^s_a, or the alpha^s of most of a's fluid
+      neighbours, at least alphaMinFriction), L_a = 0 outside it (free
+      water); a particle just wetted starts from L_b + l_ab of the
+      neighbour of the largest rate.  (With L = 0 for every particle
+      saturated at the start, water carried into a dry dam wetted its dry
+      neighbours as the dam's face would; saturated sand not connected to
+      the free water has no path: its L grows by about dp an evaluation
+      and it wets nothing.)  l_ab the distance the front crosses, at least the
       particle's width (a free-water particle pressed into a dry
       particle's cell does not wet it faster than one at dp: without the
       bound its rate grew as 1/|r_ab|^2, measured in the barrier dam,
@@ -227,6 +235,13 @@ Description
       integrates omega with its own stage's rate where an earlier stage
       (the symplectic predictor) already took it past 1 (without this the
       particle returned below 1 at every step and stalled there).
+      The schemes that reuse an evaluation in the next step (leapfrog,
+      Verlet) carry the rate and the wetted length as the last evaluation
+      left them, and a written state holds them (a restart continues
+      bitwise): omega advances with the latest rate, not the scheme's
+      combination of two (Verlet's two-step rate 2 r^n - q^{n-1} of this
+      rate, which jumps as a neighbour saturates, alternates 2R, 0, 2R,
+      ...: the ponded bed of the tests blew up at 0.30 s with it).
       When omega_a reaches 1 the particle is saturated: its water
       pressure is then its equation of state's, the drag couples its two
       velocities again.  Nothing is transferred at the switch: the particle
@@ -743,6 +758,9 @@ public:
         //- The wetting progress omega (1 saturated; empty with poreWater
         //  saturated)
         const scalarField& wetting() const noexcept { return wetting_; }
+
+        //- The wetted length L (poreWater unsaturated; empty otherwise)
+        const scalarField& wetLength() const noexcept { return wetLength_; }
 
         //- Number of fluid particles with air in their pores
         label nUnsaturated() const;
