@@ -7,7 +7,7 @@
 # WRITE=1: one write at the end (the restart state: the bitwise comparison;
 # binary). Prints Ir, steps, fluid particles, Ir per particle-step.
 # BENCHRUN: where the benchmark's cases are (default: this tree's);
-# TREE: the build that runs (default: this tree; e.g. /work/main).
+# TREE: the build that runs (default: this tree; e.g. a clone of main).
 # Usage: cg.sh NAME [DP ...]    (DP default 0.000255134: 1e5 particles;
 #                                 0.000816429: 1e4, 8.07203e-05: 1e6)
 set -e

@@ -9,7 +9,7 @@ top=$(cd "$(dirname "$0")/../../.." && pwd)
 dp=${1:-0.000255134}; repeat=${2:-3}
 bench=${BENCHRUN:-$top/benchmarks/performance/run}
 # TREES: the builds to compare, run in turn at each thread count (default
-# this tree; e.g. TREES="/work/main $top")
+# this tree; e.g. TREES="$HOME/main $top")
 trees=${TREES:-$top}
 set +e; source "$top/etc/bashrc" > /dev/null 2>&1; set -e
 c=$top/runs/wall/$dp

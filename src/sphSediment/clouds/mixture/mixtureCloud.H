@@ -30,19 +30,11 @@ Description
 
     Contact stresses at a free face of the grain skeleton: the P^s and
     tau^s terms are divided by the particle's own alpha^s_a (where they
-    act alpha^s_a >= alphaMinFriction, bounded away from 0), as in eq. 19.
-    The pair force on the grains, -V_a V_b (P^s_a + P^s_b) gradW, and the
-    pair's shear exchange are then antisymmetric between two particles in
-    contact: the skeleton's momentum is conserved pair by pair.  Next to
-    clear water (P^s_b = 0) the sum keeps the outward push
-        -(P^s_a/(alpha^s_a rho^s)) sum_{b clear} V_b gradW
-    = -grad(P^s)/(alpha^s rho^s) of the step of P^s at the face, smoothed
-    by the kernel.  The pair mean 2/(alpha^s_a + alpha^s_b) used before
-    (identical in a uniform region) cancelled it exactly: it gave a
-    clear-water neighbour the weight P^s_a/(alpha^s_a/2) = 2 P^s_a/alpha^s_a
-    of a skeleton neighbour, so the sum was (2 P^s_a/alpha^s_a) sum_b V_b
-    gradW = 0 in a full support, and a compacted column's vertical face
-    stood for a second (test/mixture "[face]" asserts the push).
+    act alpha^s_a >= alphaMinFriction, bounded away from 0), as in eq. 19:
+    the pair force on the grains, -V_a V_b (P^s_a + P^s_b) gradW, is
+    antisymmetric, and next to clear water the sum keeps the outward push
+    of the step of P^s at the face (the pair mean 2/(alpha^s_a + alpha^s_b)
+    used before cancelled it: doc/model.md §8.7; test/mixture "[face]").
 
     Diluted sediment beside the skeleton (dilutedContact none | reaction;
     default none, then nothing is evaluated and the cloud runs bitwise as
@@ -162,132 +154,56 @@ Description
 
     Unsaturated pore state (poreWater unsaturated; default saturated, in
     which case nothing below is allocated or evaluated and the cloud runs
-    bitwise as without it).  Every particle of the mixture is water plus
-    grains; a sand body standing in air (a barrier dam, doc/notes/unsat.md)
-    has air in its pores, atmospheric pore pressure, and takes up the free
-    water only at the Darcy speed of the sand.  Saturated, its pore water
-    pressure would start hydrostatic from each column's top and fall to 0 at
-    its faces: the water seeps out, and the seepage force makes the body
-    slump as a saturated heap (tan beta = (gamma'/gamma_sat) tan phi).  A
-    particle flagged by the field unsaturated.<sediment> of the start time
-    (1: unsaturated, 0: saturated; set with setFields like
-    alpha.<sediment>; other values are an error; a particle without
-    sediment is free water and always saturated) starts unsaturated:
-    - its pore pressure starts atmospheric: its water at rho0, p = 0 (not
-      the hydrostatic pressure from its column's top,
-      sphCloud::setHydrostaticDensity), so the weight is not shared with a
-      pore pressure, no buoyancy, no seepage; after that the held water's
-      equation of state gives the pressure of the change of its pore
-      volume (undrained: compression raises it, dilation gives a suction).
-      Why not p = 0 always: without it the particles' volumes are held by
-      nothing below the compaction law's onset; the dam alone in air then
-      dilated to alpha^s 0.14 within 0.5 s, lost its contact stress and
-      ran out as a granular gas (crest 0.038 m at 1 s; a one-sided p =
-      max(EOS, 0): 0.027 m); with the held water's pressure it rests at
-      0.0715 m (doc/notes/unsat.md);
-    - its pore water is held by the grains and moves with them (u^f = u^s,
-      the drag's infinite-coupling limit): the particle moves as one body
-      of its grains and its held water, the 2 x 2 drag solve replaced by
-      the mixture's momentum
-          (m^f + m^s (1 + r)) u = m^f A^f + m^s A^s,  m = alpha rho per volume,
-      with the sediment shear implicit as before (m^s r u on the left):
-      the pressure, contact and shear forces act on the whole particle;
-    - its weight is the particle's bulk weight (grains and held water),
-      carried by the contact stress; the lithostatic start
-      (sedimentInitialisation lithostatic) of its layers uses it,
+    bitwise as without it).  A particle flagged by the field
+    unsaturated.<sediment> of the start time (1: unsaturated, 0:
+    saturated; setFields; other values are an error; a particle without
+    sediment is free water and always saturated) starts with air in its
+    pores (a dry barrier dam):
+    - its water starts at rho0, p = 0, then follows the held water's
+      equation of state of its pore-volume change (undrained);
+    - its pore water moves with its grains (u^f = u^s: no seepage, no
+      buoyancy), the 2 x 2 drag solve replaced by the mixture's momentum
+          (m^f + m^s (1 + r)) u = m^f A^f + m^s A^s;
+    - the lithostatic start carries its bulk weight,
           P^s(alpha_k) = |g| t [(rho^s - rho^f)(sum_{j<k} alpha_j
                          + alpha_k/2) + rho^f (k + 1/2)];
-    - its contact packing is alpha^s as it stands (contactPacking
-      referenceWater does not apply: its water starts at rho0, without the
-      hydrostatic compression that referenceWater takes out);
-    - wetting (a sharp Green-Ampt front without suction head): each
-      unsaturated particle a carries a wetting progress omega_a in [0, 1),
-      advanced at
+      contactPacking referenceWater does not apply to it;
+    - it wets by a sharp Green-Ampt front: a wetting progress omega_a,
           d omega_a/dt = max_b v_ab/l_ab,
           v_ab = (k_a/alpha^f_a) max(0, h_b - z_a)/(L_b + l_ab),
           l_ab = max(|r_ab|, dp)   (greenAmptFront.H),
-      over its saturated fluid neighbours b, with h_b = p_b/(rho0 |g|) +
-      z_b the neighbour's piezometric head (z along -g), L_b its wetted
-      length: the shortest path from the free water through saturated
-      particles, relaxed at every evaluation for each saturated particle,
-          L_a = min_b (L_b + l_ab)   (saturated neighbours b),
-      inside the sand (alpha^s_a, or the alpha^s of most of a's fluid
-      neighbours, at least alphaMinFriction), L_a = 0 outside it (free
-      water); a particle just wetted starts from L_b + l_ab of the
-      neighbour of the largest rate.  (With L = 0 for every particle
-      saturated at the start, water carried into a dry dam wetted its dry
-      neighbours as the dam's face would; saturated sand not connected to
-      the free water has no path: its L grows by about dp an evaluation
-      and it wets nothing.)  l_ab the distance the front crosses, at least the
-      particle's width (a free-water particle pressed into a dry
-      particle's cell does not wet it faster than one at dp: without the
-      bound its rate grew as 1/|r_ab|^2, measured in the barrier dam,
-      doc/notes/wet.md) and k_a = (alpha^f_a)^2 rho0 |g|/beta(alpha^s_a, 0)
-      the hydraulic conductivity of the cloud's own drag law at zero slip
-      (Darcy's law of eq. 17 at rest: for the sand of the barrier dam,
-      GidaspowErgunWenYu's Ergun branch, 1.7-1.8 mm/s).  v_ab is Darcy's front speed K i/n with the head
-      lost over the wetted length: the front advances as sqrt(2 K H t/n)
-      behind a head H, as Green and Ampt's (1911) without the suction
-      head (on the lattice the k-th particle behind the head wets as
-      Green and Ampt's front passes its far edge, less (n dp^2/(K H))/8).
-      The rate is evaluated for every particle unsaturated now or at the
-      start of the step, so that the final stage of a multi-stage scheme
-      integrates omega with its own stage's rate where an earlier stage
-      (the symplectic predictor) already took it past 1 (without this the
-      particle returned below 1 at every step and stalled there).
-      The schemes that reuse an evaluation in the next step (leapfrog,
-      Verlet) carry the rate and the wetted length as the last evaluation
-      left them, and a written state holds them (a restart continues
-      bitwise): omega advances with the latest rate, not the scheme's
-      combination of two (Verlet's two-step rate 2 r^n - q^{n-1} of this
-      rate, which jumps as a neighbour saturates, alternates 2R, 0, 2R,
-      ...: the ponded bed of the tests blew up at 0.30 s with it).
-      When omega_a reaches 1 the particle is saturated: its water
-      pressure is then its equation of state's, the drag couples its two
-      velocities again.  Nothing is transferred at the switch: the particle
-      keeps its sediment volume s and water mass m^f (conservative form),
-      so sediment and water are conserved to round-off through it.
-    Simplifications, all named: the held water is the particle's whole
-    pore water (the bulk weight is the saturated one, as in the capillary
-    fringe of a sand; the statics of a cohesionless heap do not depend on
-    the weight's size); the held water is undrained: its pressure follows
-    the pore volume through the water's (artificial) equation of state,
-    so a dilated region keeps a suction and a compressed one a pressure
-    (about +-1.5 kPa in the dam alone at rest, the size of its contact
-    stress: an apparent cohesion/weakening that a drained dry sand would
-    not have; the air is not modelled, it neither drains nor resists);
-    no suction head in the front, no partial saturation (a particle is
-    unsaturated or saturated); the front's rate is the largest over the
-    neighbours (not a sum); density diffusion does not act on an
-    unsaturated particle's own density (its pressure has no hydrostatic
-    part for the diffusion's correction) but does on its saturated
-    neighbours'; the wall extrapolations of the water pressure and of P^s
-    are unchanged; the lithostatic start counts only the sediment's
-    layers (not the load of free water standing on an unsaturated column)
-    and each particle's rank uses its own state's law; the wetting
-    progress stays with the particle; a wetted particle's water keeps its
-    density (its pressure continues from the undrained one).
+      over its saturated neighbours b (h_b the piezometric head, L_b the
+      wetted length: the shortest path from the free water through
+      saturated particles inside the sand, L_a = min_b (L_b + l_ab), 0 in
+      free water; k_a = (alpha^f_a)^2 rho0 |g|/beta(alpha^s_a, 0) the
+      conductivity of the cloud's own drag law); the rate is evaluated for
+      every particle unsaturated now or at the start of the step;
+      leapfrog and Verlet carry the rate and the wetted length of the
+      last evaluation (not the schemes' combination of two) and a written
+      state holds them; at omega = 1 the particle is saturated, keeping
+      its sediment volume and water mass (both conserved to round-off).
+    Why each choice, the lattice solution and the measured defects of the
+    earlier rules: doc/model.md §8.13, doc/notes/unsat.md, wet.md, wet2.md.
+    Simplifications, all named: the held water is the whole pore water; it
+    is undrained (about +-1.5 kPa of suction or pressure in a dry heap at
+    rest: an apparent cohesion a drained dry sand would not have; the air
+    is not modelled); no suction head in the front, no partial
+    saturation; the front's rate is the largest over the neighbours; no
+    density diffusion on an unsaturated particle's own density; the wall
+    extrapolations are unchanged; the lithostatic start counts only the
+    sediment's layers and each particle's rank uses its own state's law;
+    a wetted particle's water keeps its density.
 
     A scene without a sediment phase (phases (water);) allocates none of
     the sediment fields and runs exactly the single-phase engine.
 
     Particle shifting (particleShifting, sphCloud.H; mixtureCloudShifting.C):
-    the shift delta r_a moves particle a with everything it carries -- its
-    sediment volume s_a and water mass m^f_a (conservative form), its
-    alpha^s (paper form) -- so no sediment and no water is created, lost or
-    clipped: the totals are those of the unshifted particles to round-off,
-    and alpha^s stays where it was, in [0, alphaMax].  The intensive fields,
-    point values of smooth fields, are moved to the new point to first
-    order like the single-phase cloud's,
-        phi_a <- phi_a + delta r_a . sum_b V_b (phi_b - phi_a) grad_a W_ab,
-    phi = u^f, u^s, rho^f (fluid neighbours).  In the conservative form the
-    corrected rho^f changes the particle's volume DeltaV = s + m^f/rho^f
-    and so alpha^s = s/DeltaV (s unchanged); where that would take alpha^s
-    above alphaMax, rho^f keeps its value instead (nothing is clipped).
-    A Taylor or ALE-flux correction of alpha^s instead would create
-    sediment or let the particle volumes random-walk apart (doc/model.md
-    §6): moving the particle with its contents is the particle method's own
-    transport.
+    the shift moves particle a with everything it carries (s_a and m^f_a,
+    or alpha^s in the paper form): no sediment or water is created, lost
+    or clipped; u^f, u^s and rho^f are moved to the new point to first
+    order like the single-phase cloud's, and where the corrected rho^f
+    would take alpha^s = s/DeltaV above alphaMax, rho^f keeps its value
+    (why not a Taylor or ALE-flux correction of alpha^s: doc/model.md §6).
 
 Usage
     In constant/sphProperties (and the keywords of sphCloud):
