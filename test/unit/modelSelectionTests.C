@@ -2,6 +2,7 @@
 // dictionary, and an unknown name stops with a FatalIOError listing the
 // valid types.  Equations of state against their formulas.
 
+#include "sphTestDictionaries.H"
 #include "catch.hpp"
 #include "equationOfState.H"
 #include "viscosityModel.H"
@@ -14,19 +15,11 @@
 using namespace Foam;
 using Foam::SPHtest::ioErrorOf;
 
+using Foam::SPHtest::modelEntry;
+
 namespace
 {
 
-//- The sph dictionary with one model entry  keyword { type name; coeffs }
-dictionary modelEntry(const word& keyword, const word& name, const dictionary& coeffs = dictionary())
-{
-    dictionary sphDict;
-    sphDict.name() = "constant/sphProperties";
-    dictionary sub(coeffs);
-    sub.add("type", name);
-    sphDict.add(keyword, sub);
-    return sphDict;
-}
 
 void checkListsAll(const std::string& msg, const wordList& valid)
 {

@@ -5,6 +5,7 @@
 // left out (the full ones are +-0 there).  The pair loop's planar pass is
 // bitwise equal to the full pass only if this holds for every pair.
 
+#include "sphTestDictionaries.H"
 #include "catch.hpp"
 #include "viscosityModel.H"
 #include "densityDiffusionModel.H"
@@ -18,18 +19,11 @@
 
 using namespace Foam;
 
+using Foam::SPHtest::modelEntry;
+
 namespace
 {
 
-dictionary modelEntry(const word& keyword, const word& name, const dictionary& coeffs = dictionary())
-{
-    dictionary sphDict;
-    sphDict.name() = "constant/sphProperties";
-    dictionary sub(coeffs);
-    sub.add("type", name);
-    sphDict.add(keyword, sub);
-    return sphDict;
-}
 
 //- In-plane pairs within the support 2h: random, with exact zeros of r_ab
 //  and u_ab components and u_ab.r_ab of both signs
