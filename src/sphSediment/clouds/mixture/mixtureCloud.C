@@ -654,16 +654,20 @@ void Foam::SPH::mixtureCloud::updateClosures()
         }
     }
 
-    // Planar in x-y (planarXY_): every particle at the first one's z and
-    // every fluid u^s without z component, exactly (counted off-plane
-    // otherwise, NaN included)
+    // Planar in x-y (planarXY_): every particle at the first one's z,
+    // every fluid u^f and u^s and every wall's uWall without z component,
+    // exactly (counted off-plane otherwise, NaN included); gravity without
+    // z component (below)
     const scalar zPlane = n ? x_[0].z() : 0;
     label nOffPlane = 0;
 
     #pragma omp for schedule(dynamic, sphChunk)
     for (label a = 0; a < nFluid_; ++a)
     {
-        if (!(x_[a].z() == zPlane && Us_[a].z() == 0)) ++nOffPlane;
+        if (!(x_[a].z() == zPlane && u_[a].z() == 0 && Us_[a].z() == 0))
+        {
+            ++nOffPlane;
+        }
         V_[a] = volume(a);
         const scalar alpha = alphaS_[a];
         const scalar packing = stress_->active() ? contactPacking(a) : 0;
@@ -688,7 +692,7 @@ void Foam::SPH::mixtureCloud::updateClosures()
     #pragma omp for schedule(dynamic, sphChunk) nowait
     for (label w = nFluid_; w < n; ++w)
     {
-        if (!(x_[w].z() == zPlane)) ++nOffPlane;
+        if (!(x_[w].z() == zPlane && uWall_[w].z() == 0)) ++nOffPlane;
         V_[w] = m_[w]/rho_[w];
 
         scalar sumW = 0, sumAlphaW = 0, sumPsW = 0;
@@ -732,7 +736,7 @@ void Foam::SPH::mixtureCloud::updateClosures()
     // The 2D case in the x-y plane as its particles stand (the walls' u^s,
     // weighted means of the fluid's, have no z component either)
     const bool planar =
-        nDim_ == 2 && mesh_.solutionD().z() < 0
+        nDim_ == 2 && mesh_.solutionD().z() < 0 && g_.z() == 0
      && countReduction_.reduce(nOffPlane, plusOp<label>()) == 0;
     #pragma omp master
     planarXY_ = planar;
@@ -1001,7 +1005,9 @@ void Foam::SPH::mixtureCloud::mixtureRates
     {
         if (stress)
         {
-            mixtureRatesWith<true, true, false, false, false>(a);
+            // The skeleton's particles
+            if (planarXY_) mixtureRatesWith<true, true, false, true, false>(a);
+            else mixtureRatesWith<true, true, false, false, false>(a);
         }
         else if (alphaS_[a] == 0)
         {
@@ -1013,7 +1019,8 @@ void Foam::SPH::mixtureCloud::mixtureRates
         {
             // Diluted sediment beside the skeleton (dilutedContact
             // reaction): the contact pairs' reaction on its grains
-            mixtureRatesWith<true, false, false, false, true>(a);
+            if (planarXY_) mixtureRatesWith<true, false, false, true, true>(a);
+            else mixtureRatesWith<true, false, false, false, true>(a);
         }
         else
         {
@@ -1082,6 +1089,8 @@ void Foam::SPH::mixtureCloud::mixtureRatesWith(const label a)
         headScale = magG > VSMALL ? 1/(eos_->rho0()*magG) : 0;
         up = magG > VSMALL ? -g_/magG : vector::zero;
     }
+
+    const std::integral_constant<bool, Planar> xy{};
 
     const scalar alphaA = alphaS_[a];
     const vector& usA = Us_[a];
@@ -1191,6 +1200,8 @@ void Foam::SPH::mixtureCloud::mixtureRatesWith(const label a)
             sedFlux += Vb*2*pairSedimentFlux(a, b, -slipDotGradW, gradW);
         }
 
+        // (Planar: the contact and shear sums' z components, +0 plus
+        // terms +-0 in the full pass, left at +0)
         if (diluted && !bIsWall && alphaS_[b] >= alphaContactMin)
         {
             // The reaction of the contact force of skeleton neighbour b on
@@ -1198,7 +1209,10 @@ void Foam::SPH::mixtureCloud::mixtureRatesWith(const label a)
             // gradW that b's sum holds with the opposite sign; divided
             // by alphaMinFriction rho^s below (a's grains take the share
             // alpha^s_a/alphaMinFriction of it)
-            sedimentPressure -= (Vb*(Ps_[a] + Ps_[b]))*gradW;
+            planarPairs::subtractScaled
+            (
+                sedimentPressure, Vb*(Ps_[a] + Ps_[b]), gradW, xy
+            );
         }
 
         if (stress)
@@ -1207,7 +1221,10 @@ void Foam::SPH::mixtureCloud::mixtureRatesWith(const label a)
             // P^s_b) gradW: antisymmetric, divided by a's own alpha^s
             // below (at a free face the clear-water neighbours' P^s_b = 0
             // leave the outward push P^s_a gradW)
-            sedimentPressure -= (Vb*(Ps_[a] + Ps_[b]))*gradW;
+            planarPairs::subtractScaled
+            (
+                sedimentPressure, Vb*(Ps_[a] + Ps_[b]), gradW, xy
+            );
 
             const scalar muSum = muS_[a] + muS_[b];
             if (shearA && muS_[b] != 0 && muSum > VSMALL)
@@ -1217,12 +1234,18 @@ void Foam::SPH::mixtureCloud::mixtureRatesWith(const label a)
                 const scalar k =
                    -Vb*2*muAB*pair.r2*pair.F/(pair.r2 + eta2);
                 shearDiagonal += k;
-                shearPull += k*Us_[b];                 // walls: mirrored
+                // walls: mirrored
+                planarPairs::add
+                (
+                    shearPull, planarPairs::scaled(k, Us_[b], xy), xy
+                );
             }
         }
     };
 
-    const waterSums water = sumWaterTerms
+    // Planar: the water terms' planar pass (gradW, the pair's r_ab and
+    // u_ab over x and y, their z components +0)
+    const waterSums water = sumWaterTerms<Planar>
     (
         a,
         [this](const label b) { return V_[b]; },

@@ -392,9 +392,11 @@ private:
         labelList wallPairCount_;
 
         //- This evaluation's particles lie in the x-y plane of a 2D case
-        //  (one z, u^s without z component, exactly): the skeleton's
-        //  strain rate and the pair loop's sediment terms then sum their
-        //  x-y components only (bitwise the same; updateClosures)
+        //  (one z; u^f, u^s, the walls' uWall and g without z component,
+        //  exactly): the skeleton's strain rate and the compiled pair
+        //  loops (the water terms' planar pass with the sediment and
+        //  contact terms) then sum their x-y components only (bitwise the
+        //  same; updateClosures)
         bool planarXY_ = false;
 
 
@@ -538,9 +540,11 @@ private:
         //  or without the contact stress terms of a; otherwise every term
         //  chosen at run time (Stress unused).  Clear: a holds no sediment
         //  (alpha^s_a = 0; Fast without Stress only), its side of the
-        //  sediment-flux test compiled out.  Planar (Fast without Stress):
-        //  the scene is 2D in the x-y plane as its particles stand
-        //  (planarXY_), the sediment terms' z components left out.  The
+        //  sediment-flux test compiled out.  Planar (Fast): the scene is
+        //  2D in the x-y plane as its particles stand (planarXY_): the
+        //  water terms' planar pass (singlePhaseCloud::sumWaterTerms) and
+        //  the sediment, contact and shear terms' z components left out
+        //  (+0 either way: sums of exact +-0 terms started at +0).  The
         //  same operations in the same order either way (bitwise equal);
         //  the compiled-out terms' sums no longer crowd the pair loop's
         //  registers
