@@ -128,6 +128,7 @@ Foam::SPH::sphCloud::sphCloud
     timeScheme_(nullptr),
     shifting_(nullptr),
     nFluid_(0),
+    pressureStale_(false),
     ratesValid_(false),
     keptScalarRates_(),
     keptVectorRates_(),
@@ -389,22 +390,22 @@ void Foam::SPH::sphCloud::endStep()
 {
     const boundBox& bb = mesh_.bounds();
 
-    // One parallel region: the pressures, then the particles outside the
-    // mesh's box (element-wise and an integer count: the same on any
-    // thread count).  The pressure of every fluid particle is computed
-    // before the removal; compactFluid carries p_ with the particles kept
+    // The particles outside the mesh's box (element-wise and an integer
+    // count: the same on any thread count).  p = p(rho) of the state is
+    // computed by its first reader (pressureStale_): a step's evaluations
+    // compute their own, so only writes, function objects and tests need
+    // it; p(rho) of a particle is the same double whenever it is computed
+    // (compactFluid and the reordering carry the stale values with the
+    // particles, recomputed from their rho)
+    pressureStale_ = true;
     boolList keep(nFluid_);
     label nOut = 0;
-    #pragma omp parallel if (x_.size() >= ompMinParticles_)
+    #pragma omp parallel for if (x_.size() >= ompMinParticles_) \
+        schedule(static) reduction(+:nOut)
+    for (label i = 0; i < nFluid_; ++i)
     {
-        updatePressure();
-
-        #pragma omp for schedule(static) reduction(+:nOut)
-        for (label i = 0; i < nFluid_; ++i)
-        {
-            keep[i] = bb.contains(x_[i]);
-            if (!keep[i]) ++nOut;
-        }
+        keep[i] = bb.contains(x_[i]);
+        if (!keep[i]) ++nOut;
     }
 
     if (nOut)
@@ -485,6 +486,7 @@ void Foam::SPH::sphCloud::collectOutputFields(particleWriter::fields& f) const
 {
     f.vectors.insert("U", &u_);
     f.scalars.insert("rho", &rho_);
+    if (pressureStale_) updateStalePressure();
     f.scalars.insert("p", &p_);
     f.scalars.insert("mass", &m_);
     f.labels.insert("id", &id_);
@@ -525,6 +527,18 @@ void Foam::SPH::sphCloud::updatePressure()
     {
         p_[i] = eos_->p(rho_[i]);
     }
+}
+
+
+void Foam::SPH::sphCloud::updateStalePressure() const
+{
+    // p_ is the cloud's cache of p(rho): filled here for a const reader
+    sphCloud& cloud = const_cast<sphCloud&>(*this);
+    #pragma omp parallel if (x_.size() >= ompMinParticles_)
+    {
+        cloud.updatePressure();
+    }
+    pressureStale_ = false;
 }
 
 
@@ -584,6 +598,9 @@ void Foam::SPH::sphCloud::updateRates()
     search_.setThreads(nThreads);
     pairCount_.setSize(nFluid_);
 
+    // The evaluation computes p(rho) of its state first (its readers in
+    // the region find p_ current)
+    pressureStale_ = false;
     #pragma omp parallel if (x_.size() >= ompMinParticles_)
     {
         evaluate();

@@ -282,6 +282,16 @@ protected:
             vectorField u0_;
             scalarField rho0_;
 
+            //- p_ of the fluid particles is not yet p(rho) of the state at
+            //  the end of the step (set by endStep).  The next evaluation
+            //  computes p(rho) of its own state first; the end-of-step
+            //  pressure serves only the readers between steps (writes,
+            //  function objects, tests), so p(), pRef() and the output
+            //  fields compute it when they are first asked for it:
+            //  p(rho) element by element, the same doubles as computed at
+            //  once (doc/notes/mixspeed.md)
+            mutable bool pressureStale_;
+
             //- True while the rate fields hold what the last evaluation,
             //  or the blend of a scheme, left for the next step (false at
             //  construction, after a failed step; set by updateRates and
@@ -459,9 +469,9 @@ protected:
         //- Hydrostatic initial density, column by column
         void setHydrostaticDensity(const UList<labelVector>& ijk);
 
-        //- End of a step that passed the checks: p = p(rho) of the fluid
-        //  particles, then the removal of those that left the mesh's
-        //  bounding box (one parallel region)
+        //- End of a step that passed the checks: the removal of the
+        //  particles that left the mesh's bounding box; p = p(rho) of the
+        //  fluid particles is left to its first reader (pressureStale_)
         void endStep();
 
         //- Reorder the fluid particles by neighbour-search cell
@@ -722,14 +732,24 @@ public:
             const pointField& x() const noexcept { return x_; }
             const vectorField& u() const noexcept { return u_; }
             const scalarField& rho() const noexcept { return rho_; }
-            const scalarField& p() const noexcept { return p_; }
+            //- p(rho) of the current state (between steps computed at the
+            //  first call after a step: call it outside parallel regions)
+            const scalarField& p() const
+            {
+                if (pressureStale_) updateStalePressure();
+                return p_;
+            }
             const scalarField& m() const noexcept { return m_; }
             const vectorField& dudt() const noexcept { return dudt_; }
             const scalarField& drhodt() const noexcept { return drhodt_; }
             const labelList& id() const noexcept { return id_; }
 
             //- Writable access for the wall boundary models
-            scalarField& pRef() noexcept { return p_; }
+            scalarField& pRef()
+            {
+                if (pressureStale_) updateStalePressure();
+                return p_;
+            }
             scalarField& rhoRef() noexcept { return rho_; }
             vectorField& uWallRef() noexcept { return uWall_; }
             const vectorField& uWall() const noexcept { return uWall_; }
@@ -771,6 +791,10 @@ public:
             //- Fluid pressure from the equation of state (work-shared
             //  inside a parallel region)
             void updatePressure();
+
+            //- The end-of-step pressure, at its first reader (outside
+            //  parallel regions; its own region)
+            void updateStalePressure() const;
 
             //- Neighbour search, pressure, wall state and pair rates
             void updateRates();
