@@ -269,12 +269,14 @@ struct snapshot
 
 
 //- A case of the restart tests in test/run/<name>, with timeScheme scheme
+//  (dilatant: the mixture with dilatancy PailhaPouliquen)
 SPHtest::testCase* restartCase
 (
     const fileName& source,
     const word& name,
     const word& scheme,
-    const bool mixture
+    const bool mixture,
+    const bool dilatant = false
 )
 {
     auto* tc = new SPHtest::testCase(source, name);
@@ -291,6 +293,12 @@ SPHtest::testCase* restartCase
         auto alpha = [](const point& c) { return c.x() < 0.02 && c.y() < 0.04 ? 0.55 : 0; };
         tc->setField("alpha.sediment", alpha);
         tc->setField("alpha.water", [&](const point& c) { return 1 - alpha(c); });
+        if (dilatant)
+        {
+            dictionary dilatancy;
+            dilatancy.add("type", word("PailhaPouliquen"));
+            d.set("dilatancy", dilatancy);
+        }
     }
     else
     {
@@ -311,15 +319,21 @@ std::string restartDifferences
     const fileName& source,
     const word& scheme,
     const bool mixture,
-    const bool withRates = true
+    const bool withRates = true,
+    const bool dilatant = false
 )
 {
     const label nStop = 55, nSteps = 80;    // storage reordered at step 50
-    const word tag(scheme + (mixture ? "Mixture" : "") + (withRates ? "" : "NoRates"));
+    const word tag
+    (
+        scheme + (mixture ? "Mixture" : "") + (dilatant ? "Dilatant" : "")
+      + (withRates ? "" : "NoRates")
+    );
 
     // (the cases are never deleted, as the other tests': a Time closes the
     // function object library it loaded, which OpenFOAM cannot reload)
-    SPHtest::testCase* tcA = restartCase(source, "restartA_" + tag, scheme, mixture);
+    SPHtest::testCase* tcA =
+        restartCase(source, "restartA_" + tag, scheme, mixture, dilatant);
     autoPtr<SPH::sphCloud> a = tcA->makeCloud();
     for (label i = 0; i < nSteps; ++i)
     {
@@ -328,7 +342,8 @@ std::string restartDifferences
     const snapshot uninterrupted(a());
     a.clear();
 
-    SPHtest::testCase* tcB = restartCase(source, "restartB_" + tag, scheme, mixture);
+    SPHtest::testCase* tcB =
+        restartCase(source, "restartB_" + tag, scheme, mixture, dilatant);
     Time& runTime = tcB->runTime();
     autoPtr<SPH::sphCloud> b = tcB->makeCloud();
     for (label i = 0; i < nStop; ++i)
@@ -346,6 +361,12 @@ std::string restartDifferences
             INFO(f);
             CHECK(isFile(dir/f));
         }
+    }
+    if (dilatant)
+    {
+        // The packing rate of the last evaluation, which leapfrog's
+        // predictor integrates the packing with
+        CHECK(isFile(dir/"dpackingdt"));
     }
     if (!withRates)
     {
@@ -399,4 +420,22 @@ TEST_CASE("leapfrog and Verlet continue a written state bitwise (the carried rat
     CHECK_FALSE(c->ratesValid());
     SPH::solveStep(tc.runTime(), c.ref(), 1e-3);
     CHECK(c->ratesValid());
+}
+
+
+TEST_CASE("leapfrog and Verlet continue a written state of a dilatant mixture bitwise (the packing rate is carried)", "[robustness][restart][timeScheme][dilatancy]")
+{
+    // dilatancy PailhaPouliquen: the evaluation leaves the structural
+    // packing's rate d(alpha_0)/dt for the update, as it leaves the drag
+    // and shear coefficients; leapfrog's predictor integrates the packing
+    // with the previous step's evaluation, so a restart must find that
+    // rate in the state (the packed column of the mixture restart test,
+    // collapsing: its contact network shears, the packing moves).  Compared
+    // as above: every output field (the packing included) and x, bitwise
+    const fileName bed("test/cases/sedimentBed");
+    for (const word scheme : {"leapfrog", "Verlet"})
+    {
+        INFO(scheme << ", dilatant mixture (packed column beside clear water)");
+        CHECK(restartDifferences(bed, scheme, true, true, true) == "");
+    }
 }
