@@ -1454,6 +1454,16 @@ void Foam::SPH::mixtureCloud::rateFields(rateFieldRefs& f)
         f.coefficientNames.append("wetLengthNext");
         f.coefficients.append(&wetLengthNext_);
     }
+    if (packing_.size())
+    {
+        // dilatancy: the structural packing's rate as the last evaluation
+        // left it (a coefficient, as the wetting rate: leapfrog's predictor
+        // integrates alpha_0 with it, Verlet with the current one; not
+        // combined, so the uninterrupted runs are unchanged), written with
+        // the state for a restart to continue
+        f.coefficientNames.append("dpackingdt");
+        f.coefficients.append(&dpackingdt_);
+    }
 }
 
 
