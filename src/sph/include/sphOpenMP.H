@@ -67,6 +67,53 @@ void setMaxThreads(const label n);
 void teamBarrier();
 
 
+//- Per-thread CPU time of the phases of a step: the load balance of the
+//  threads and the work each does, measured whatever the machine's load
+//  (a descheduled thread adds no CPU time).  Off unless the environment
+//  sets SPH_THREAD_PROFILE=1 (then use OMP_WAIT_POLICY=passive, the
+//  default of sphSedimentFoam, so that a waiting thread sleeps and adds no
+//  CPU time either); off, every call is one test of a flag.
+//
+//  Every thread of a team calls enter() at the start of a parallel region
+//  and mark(phase) after each barrier that ends a phase: the thread's CPU
+//  time since its previous mark goes to that phase.  Thread 0 (the master,
+//  also outside regions) books the time between regions to "serial" at
+//  enter() and gives each phase its wall time too.  sphCloud::summary
+//  prints the table (report).
+namespace threadProfile
+{
+    enum phase
+    {
+        serial, storeOld, advanceFields, advancePositions, keepRates,
+        pressure, search, walls, volumes, eddyViscosity, rates,
+        acceleration, blendRates, checkState, endStep, nPhases
+    };
+
+    //- SPH_THREAD_PROFILE=1 in the environment
+    extern const bool on;
+
+    void enterImpl();
+    void markImpl(const phase p);
+
+    //- Start of a parallel region (every thread of the team)
+    inline void enter()
+    {
+        if (on) enterImpl();
+    }
+
+    //- End of a phase (every thread of the team, after its barrier; or
+    //  the master outside a region)
+    inline void mark(const phase p)
+    {
+        if (on) markImpl(p);
+    }
+
+    //- The table of phases: calls, wall time, each thread's CPU time,
+    //  their sum and max/mean (the load imbalance)
+    void report();
+}
+
+
 //- A reduction over the threads of a team, called by every thread of the
 //  team (or serially), with one barrier.  The object must be shared by the
 //  team (a member of the cloud, not a local of the function the threads

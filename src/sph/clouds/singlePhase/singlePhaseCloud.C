@@ -146,8 +146,10 @@ void Foam::SPH::singlePhaseCloud::computeRates()
     // particle volumes and the plane test, then (a barrier) the eddy
     // viscosity, then (a barrier) the fluid and the wall rates side by side
     const bool planar = updateVolumesPlanar();
+    threadProfile::mark(threadProfile::volumes);
 
     updateEddyViscosity([this](const label b) { return volume_[b]; });
+    threadProfile::mark(threadProfile::eddyViscosity);
 
     // Every thread has the same planar (a team reduction): the same loop
     if (planar)

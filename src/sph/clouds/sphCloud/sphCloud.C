@@ -397,6 +397,7 @@ void Foam::SPH::sphCloud::endStep()
     label nOut = 0;
     #pragma omp parallel if (x_.size() >= ompMinParticles_)
     {
+        threadProfile::enter();
         updatePressure();
 
         #pragma omp for schedule(static) reduction(+:nOut)
@@ -405,6 +406,7 @@ void Foam::SPH::sphCloud::endStep()
             keep[i] = bb.contains(x_[i]);
             if (!keep[i]) ++nOut;
         }
+        threadProfile::mark(threadProfile::endStep);
     }
 
     if (nOut)
@@ -533,20 +535,24 @@ void Foam::SPH::sphCloud::evaluate()
     // Fluid pressure (its loop's barrier: complete before the walls and
     // the pairs read it)
     updatePressure();
+    threadProfile::mark(threadProfile::pressure);
 
     // The neighbour list: kept while the particles stay within half the
     // skin of their positions at its build
     search_.update(x_, nFluid_);
+    threadProfile::mark(threadProfile::search);
 
     // The state the walls show the fluid (its loop's barrier: complete
     // before the pairs read it)
     wallBoundary_->correct(*this);
+    threadProfile::mark(threadProfile::walls);
 
     computeRates();
 
     // The largest acceleration of the owned fluid particles, once every
     // thread's rates are done
     #pragma omp barrier
+    threadProfile::mark(threadProfile::rates);
     const label nOwned = nOwnedFluid();
     scalar aMax2 = 0;
     #pragma omp for schedule(dynamic, 8*sphChunk) nowait
@@ -555,6 +561,7 @@ void Foam::SPH::sphCloud::evaluate()
         aMax2 = max(aMax2, magSqr(dudt_[i]));
     }
     aMax2 = maxReduction_.reduce(aMax2, maxOp<scalar>());
+    threadProfile::mark(threadProfile::acceleration);
 
     #pragma omp master
     maxAcceleration_ = sqrt(aMax2);
@@ -586,6 +593,7 @@ void Foam::SPH::sphCloud::updateRates()
 
     #pragma omp parallel if (x_.size() >= ompMinParticles_)
     {
+        threadProfile::enter();
         evaluate();
     }
 
@@ -614,12 +622,17 @@ void Foam::SPH::sphCloud::storeOldState()
     x0_.setSize(n);
     u0_.setSize(n);
     rho0_.setSize(n);
-    #pragma omp parallel for if (n >= ompMinParticles_) schedule(static)
-    for (label i = 0; i < n; ++i)
+    #pragma omp parallel if (n >= ompMinParticles_)
     {
-        x0_[i] = x_[i];
-        u0_[i] = u_[i];
-        rho0_[i] = rho_[i];
+        threadProfile::enter();
+        #pragma omp for schedule(static)
+        for (label i = 0; i < n; ++i)
+        {
+            x0_[i] = x_[i];
+            u0_[i] = u_[i];
+            rho0_[i] = rho_[i];
+        }
+        threadProfile::mark(threadProfile::storeOld);
     }
 }
 
@@ -634,6 +647,7 @@ void Foam::SPH::sphCloud::advanceFields(const scalar dt, const bool fromOld)
     // Element-wise updates shared out: the same on any thread count
     #pragma omp parallel if (n >= ompMinParticles_)
     {
+        threadProfile::enter();
         #pragma omp for schedule(static) nowait
         for (label i = 0; i < nFluid_; ++i)
         {
@@ -648,6 +662,7 @@ void Foam::SPH::sphCloud::advanceFields(const scalar dt, const bool fromOld)
                 rho_[i] = rhoStart[i] + dt*drhodt_[i];
             }
         }
+        threadProfile::mark(threadProfile::advanceFields);
     }
 
     if (walls)
@@ -666,11 +681,16 @@ void Foam::SPH::sphCloud::advancePositions
 {
     const pointField& xStart = fromOld ? x0_ : x_;
 
-    #pragma omp parallel for if (nFluid_ >= ompMinParticles_) schedule(static)
-    for (label i = 0; i < nFluid_; ++i)
+    #pragma omp parallel if (nFluid_ >= ompMinParticles_)
     {
-        const vector v = meanVelocity ? 0.5*(u_[i] + u0_[i]) : u_[i];
-        x_[i] = xStart[i] + dt*v;
+        threadProfile::enter();
+        #pragma omp for schedule(static)
+        for (label i = 0; i < nFluid_; ++i)
+        {
+            const vector v = meanVelocity ? 0.5*(u_[i] + u0_[i]) : u_[i];
+            x_[i] = xStart[i] + dt*v;
+        }
+        threadProfile::mark(threadProfile::advancePositions);
     }
 }
 
@@ -899,6 +919,8 @@ void Foam::SPH::sphCloud::summary() const
         Info<< "        " << term << ' ' << n << nl;
     }
     Info<< endl;
+
+    threadProfile::report();
 }
 
 // * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //

@@ -156,13 +156,18 @@ bool Foam::SPH::sphCloud::checkState()
     // storage order, whatever the thread count)
     label bad = labelMax;
 
-    #pragma omp parallel for schedule(static) reduction(min:bad)
-    for (label i = 0; i < nFluid_; ++i)
+    #pragma omp parallel
     {
-        if (i < bad && particleFault(i))
+        threadProfile::enter();
+        #pragma omp for schedule(static) reduction(min:bad)
+        for (label i = 0; i < nFluid_; ++i)
         {
-            bad = i;
+            if (i < bad && particleFault(i))
+            {
+                bad = i;
+            }
         }
+        threadProfile::mark(threadProfile::checkState);
     }
 
     const char* check = bad < nFluid_ ? particleFault(bad) : nullptr;

@@ -58,6 +58,7 @@ void Foam::SPH::sphCloud::keepRates()
     {
         keptVectorRates_[i] = *f.vectors[i];
     }
+    threadProfile::mark(threadProfile::keepRates);
 }
 
 
@@ -115,6 +116,7 @@ void Foam::SPH::sphCloud::blendRates(const scalar wNew, const scalar wKept)
     // One parallel region for every field's blend
     #pragma omp parallel if (x_.size() >= ompMinParticles_)
     {
+        threadProfile::enter();
         forAll(f.scalars, i)
         {
             blend(*f.scalars[i], keptScalarRates_[i], wNew, wKept);
@@ -123,6 +125,7 @@ void Foam::SPH::sphCloud::blendRates(const scalar wNew, const scalar wKept)
         {
             blend(*f.vectors[i], keptVectorRates_[i], wNew, wKept);
         }
+        threadProfile::mark(threadProfile::blendRates);
     }
 }
 
