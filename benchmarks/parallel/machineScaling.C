@@ -2,7 +2,8 @@
 // on kernels of known character, independent of the SPH code.
 //
 //   g++ -O2 -march=native -fopenmp benchmarks/parallel/machineScaling.C -o /tmp/machineScaling
-//   OMP_WAIT_POLICY=passive /tmp/machineScaling        # idle machine for wall times
+//   OMP_WAIT_POLICY=passive /tmp/machineScaling [sync]  # idle machine for wall times;
+//                                                       # sync: region and barrier costs only
 //
 // Each kernel gives every thread the same private work (no shared data, no
 // imbalance), so a speed-up below 2 is the machine's.  Besides the wall time
@@ -24,10 +25,17 @@
 //             L2-resident lattice of 4096 particles per thread
 //   triad     the stream triad a = b + 3c on 3 x 160 MB arrays (memory)
 //   region    the cost of an empty parallel region [us]
+//   barrier   the cost of a barrier between two equal 20 us pieces of
+//             work [us] (a step of the SPH has 15-20 such barriers); run
+//             the probe with OMP_WAIT_POLICY=passive (sphSedimentFoam's
+//             default: a waiting thread sleeps, a virtual CPU that sleeps
+//             may have to be woken by the host), active, and
+//             GOMP_SPINCOUNT=N to see what waking a thread costs here
 #include <omp.h>
 #include <time.h>
 #include <cmath>
 #include <cstdio>
+#include <string>
 #include <vector>
 
 static double threadCpu()
@@ -167,8 +175,27 @@ static double regions(int reps)
     return s;
 }
 
-int main()
+static double barriers(int reps)
 {
+    double s = 0;
+    #pragma omp parallel reduction(+:s)
+    {
+        double x = omp_get_thread_num();
+        for (int r = 0; r < reps; ++r)
+        {
+            // About 20 us of dependent work, then a barrier
+            for (int k = 0; k < 4000; ++k) x = x*0.999 + 1e-3;
+            #pragma omp barrier
+        }
+        s += x;
+    }
+    return s;
+}
+
+int main(int argc, char** argv)
+{
+    // "machineScaling sync": the region and barrier costs only
+    const bool syncOnly = argc > 1 && std::string(argv[1]) == "sync";
     std::printf("kernel,threads,wall_s,thread_cpu_s,speedup,cpu_rate\n");
     struct k { const char* name; double w1, c1; };
     auto report = [](const char* name, int t, double w, double c, double w1, double c1)
@@ -176,7 +203,7 @@ int main()
         // The same work per thread: t times the work in wall w
         std::printf("%s,%d,%.3f,%.3f,%.2f,%.2f\n", name, t, w, c, t*w1/w, c1/c);
     };
-    for (int pass = 0; pass < 2; ++pass)
+    for (int pass = 0; pass < (syncOnly ? 0 : 2); ++pass)
     {
         double w1 = 0, c1 = 0, w, c;
         for (int t : {1, 2})
@@ -199,7 +226,7 @@ int main()
         }
     }
 
-    const long nm = 20000000;
+    const long nm = syncOnly ? 1000 : 20000000;
     std::vector<double> a(nm, 0), b(nm, 1), c(nm, 2);
     double tr1 = 0;
     for (int t : {1, 2, 1, 2})
@@ -219,6 +246,17 @@ int main()
         volatile double q = regions(100000);
         (void)q;
         std::printf("region_us,%d,%.2f,,,\n", t, (omp_get_wtime() - t0)/100000*1e6);
+    }
+    double b1 = 0;
+    for (int t : {1, 2, 1, 2})
+    {
+        omp_set_num_threads(t);
+        const double t0 = omp_get_wtime();
+        volatile double q = barriers(20000);
+        (void)q;
+        const double us = (omp_get_wtime() - t0)/20000*1e6;
+        if (t == 1) b1 = us;
+        std::printf("barrier_us,%d,%.2f,,,(work+barrier per iteration; 2 threads - 1 thread = %.2f us)\n", t, us, us - b1);
     }
     return 0;
 }

@@ -123,6 +123,10 @@ bool profileRequested()
 
 const bool Foam::SPH::threadProfile::on = profileRequested();
 
+const bool Foam::SPH::ownedScheduleOn =
+    !(std::getenv("SPH_OWNED_SCHEDULE")
+   && std::strcmp(std::getenv("SPH_OWNED_SCHEDULE"), "0") == 0);
+
 
 void Foam::SPH::threadProfile::enterImpl()
 {

@@ -12,6 +12,8 @@ Description
     derived cloud's computeRates) run on every thread of the team and share
     their loops with orphaned work-sharing
         #pragma omp for schedule(dynamic, sphChunk) [nowait]
+    or, for the fluid loops of the evaluation, an ownedSchedule (each
+    thread on the particles schedule(static) gives it, then stealing),
     never with a nested "#pragma omp parallel" (nested regions are
     inactive: each thread would run the whole loop).  Outside a parallel
     region the same code runs serially (a team of one).
@@ -32,6 +34,9 @@ SourceFiles
 #include "scalar.H"
 #include "label.H"
 #include "List.H"
+#include <atomic>
+#include <cstdint>
+#include <memory>
 
 namespace Foam
 {
@@ -174,6 +179,163 @@ public:
             result = op(result, slots_[set][i]);
         }
         return result;
+    }
+};
+
+
+//- Work sharing that keeps each thread on the same particles from one loop
+//  to the next, with stealing.  Thread t of a team of T owns the range
+//  that "#pragma omp for schedule(static)" gives it over the same n (the
+//  element-wise loops of the step use that schedule), and takes that
+//  range's chunks from the front; when its range is done it takes chunks
+//  from the back of the other threads' ranges.
+//
+//  Why: with schedule(dynamic) every chunk goes to either thread at random,
+//  so the particles' data (written by one loop, read by the next) and the
+//  cache lines at the chunks' edges move between the two cores' caches at
+//  every loop; here each thread mostly works on the particles, and the
+//  neighbours, it worked on in the previous loop (threadProfile measured
+//  the same work costing 1.09x the 1-thread CPU time in the pair loop
+//  and 1.5-2.9x in the element-wise loops on 2 threads with dynamic
+//  schedules, doc/notes/threads2.md).  Stealing keeps what dynamic gave:
+//  uneven costs per particle balance out, and a thread that the operating
+//  system deschedules holds back at most the chunk it is in.  Each
+//  particle is still done by one thread in one go: the results do not
+//  depend on the thread count or on who took which chunk.
+//
+//  forChunks is called by every thread of the team (or serially), like
+//  "#pragma omp for nowait": no barrier at its end.  Two loops on the same
+//  object need a barrier between them (the team's loops have one: a
+//  reduction or the end of a phase), because a thread resets its own
+//  range at the start of a loop: after a barrier every range is used up,
+//  so a thread that looks at another's range before its owner reset it
+//  finds it empty (it then leaves it to the owner), never stale work.
+//- False if the environment sets SPH_OWNED_SCHEDULE=0: ownedSchedule then
+//  shares its loops as schedule(dynamic, sphChunk), for comparisons
+extern const bool ownedScheduleOn;
+
+class ownedSchedule
+{
+    //- Atomics between two threads' cursors (128 bytes: never one line)
+    static const int stride_ = 16;
+
+    //- One cursor per thread: its range's next front (low 32 bits) and
+    //  end (high 32 bits)
+    std::unique_ptr<std::atomic<std::uint64_t>[]> cursors_;
+
+    //- Threads the cursors are allocated for
+    label nCursors_;
+
+    static std::uint64_t pack(const label front, const label end)
+    {
+        return
+            (std::uint64_t(std::uint32_t(end)) << 32)
+          | std::uint64_t(std::uint32_t(front));
+    }
+    static label frontOf(const std::uint64_t c)
+    {
+        return label(std::uint32_t(c));
+    }
+    static label endOf(const std::uint64_t c)
+    {
+        return label(std::uint32_t(c >> 32));
+    }
+
+public:
+
+    ownedSchedule()
+    :
+        nCursors_(0)
+    {
+        setThreads(maxThreads());
+    }
+
+    //- Room for teams of n threads (outside a parallel region)
+    void setThreads(const label n)
+    {
+        if (nCursors_ < n)
+        {
+            cursors_.reset(new std::atomic<std::uint64_t>[n*stride_]);
+            for (label t = 0; t < n; ++t)
+            {
+                cursors_[t*stride_].store(0);
+            }
+            nCursors_ = n;
+        }
+    }
+
+    //- body(i) for every i in [0, n), in chunks of chunk indices
+    template<class Body>
+    void forChunks(const label n, const label chunk, const Body& body)
+    {
+        const label nT = nTeamThreads();
+        if (nT == 1)
+        {
+            for (label i = 0; i < n; ++i) body(i);
+            return;
+        }
+        if (nT > nCursors_ || !ownedScheduleOn)
+        {
+            // A team larger than setThreads prepared (not in the solver),
+            // or the comparison SPH_OWNED_SCHEDULE=0
+            #pragma omp for schedule(dynamic, sphChunk) nowait
+            for (label i = 0; i < n; ++i) body(i);
+            return;
+        }
+        const label t = threadNo();
+
+        // This thread's range, as schedule(static) gives it
+        const label q = n/nT;
+        const label r = n % nT;
+        const label begin = t*q + (t < r ? t : r);
+        const label end = begin + q + (t < r ? 1 : 0);
+
+        std::atomic<std::uint64_t>& own = cursors_[t*stride_];
+        own.store(pack(begin, end), std::memory_order_release);
+
+        // The own range from the front
+        std::uint64_t c = own.load(std::memory_order_acquire);
+        while (frontOf(c) < endOf(c))
+        {
+            const label f = frontOf(c);
+            const label f2 = f + chunk < endOf(c) ? f + chunk : endOf(c);
+            if
+            (
+                own.compare_exchange_weak
+                (
+                    c, pack(f2, endOf(c)), std::memory_order_acq_rel
+                )
+            )
+            {
+                for (label i = f; i < f2; ++i) body(i);
+                c = own.load(std::memory_order_acquire);
+            }
+        }
+
+        // Then the others' ranges from the back
+        for (label s = 1; s < nT; ++s)
+        {
+            std::atomic<std::uint64_t>& other =
+                cursors_[((t + s) % nT)*stride_];
+            std::uint64_t o = other.load(std::memory_order_acquire);
+            while (frontOf(o) < endOf(o))
+            {
+                const label e = endOf(o);
+                const label e2 =
+                    e - chunk > frontOf(o) ? e - chunk : frontOf(o);
+                if
+                (
+                    other.compare_exchange_weak
+                    (
+                        o, pack(frontOf(o), e2), std::memory_order_acq_rel
+                    )
+                )
+                {
+                    for (label i = e2; i < e; ++i) body(i);
+                    o = other.load(std::memory_order_acquire);
+                }
+            }
+        }
     }
 };
 

@@ -126,13 +126,17 @@ bool Foam::SPH::singlePhaseCloud::updateVolumesPlanar()
 
     const scalar zPlane = n ? x_[0].z() : 0;
     label nOffPlane = 0;
-    #pragma omp for schedule(dynamic, 8*sphChunk) nowait
-    for (label i = 0; i < n; ++i)
-    {
-        volume_[i] = m_[i]/rho_[i];
-        const scalar uz = i < nFluid_ ? u_[i].z() : uWall_[i].z();
-        if (!(x_[i].z() == zPlane && uz == 0)) ++nOffPlane;
-    }
+    forOwnedChunks
+    (
+        n,
+        8*sphChunk,
+        [&](const label i)
+        {
+            volume_[i] = m_[i]/rho_[i];
+            const scalar uz = i < nFluid_ ? u_[i].z() : uWall_[i].z();
+            if (!(x_[i].z() == zPlane && uz == 0)) ++nOffPlane;
+        }
+    );
 
     // The reduction's barrier: every volume is set after it
     const label nOff = countReduction_.reduce(nOffPlane, plusOp<label>());
@@ -152,21 +156,21 @@ void Foam::SPH::singlePhaseCloud::computeRates()
     threadProfile::mark(threadProfile::eddyViscosity);
 
     // Every thread has the same planar (a team reduction): the same loop
+    // Each thread on the particles it had in the element-wise loops
+    // (ownedSchedule, sphOpenMP.H); no barrier: the walls' loop follows
     if (planar)
     {
-        #pragma omp for schedule(dynamic, sphChunk) nowait
-        for (label a = 0; a < nFluid_; ++a)
-        {
-            fluidRates<true>(a);
-        }
+        forOwnedChunks
+        (
+            nFluid_, sphChunk, [this](const label a) { fluidRates<true>(a); }
+        );
     }
     else
     {
-        #pragma omp for schedule(dynamic, sphChunk) nowait
-        for (label a = 0; a < nFluid_; ++a)
-        {
-            fluidRates<false>(a);
-        }
+        forOwnedChunks
+        (
+            nFluid_, sphChunk, [this](const label a) { fluidRates<false>(a); }
+        );
     }
     countWaterTerms();
 

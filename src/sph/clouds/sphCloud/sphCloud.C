@@ -395,6 +395,7 @@ void Foam::SPH::sphCloud::endStep()
     // before the removal; compactFluid carries p_ with the particles kept
     boolList keep(nFluid_);
     label nOut = 0;
+    owned_.setThreads(maxThreads());
     #pragma omp parallel if (x_.size() >= ompMinParticles_)
     {
         threadProfile::enter();
@@ -522,11 +523,13 @@ Foam::scalar Foam::SPH::sphCloud::maxSpeed() const
 
 void Foam::SPH::sphCloud::updatePressure()
 {
-    #pragma omp for schedule(dynamic, 8*sphChunk)
-    for (label i = 0; i < nFluid_; ++i)
-    {
-        p_[i] = eos_->p(rho_[i]);
-    }
+    forOwnedChunks
+    (
+        nFluid_,
+        8*sphChunk,
+        [this](const label i) { p_[i] = eos_->p(rho_[i]); }
+    );
+    teamBarrier();
 }
 
 
@@ -555,11 +558,12 @@ void Foam::SPH::sphCloud::evaluate()
     threadProfile::mark(threadProfile::rates);
     const label nOwned = nOwnedFluid();
     scalar aMax2 = 0;
-    #pragma omp for schedule(dynamic, 8*sphChunk) nowait
-    for (label i = 0; i < nOwned; ++i)
-    {
-        aMax2 = max(aMax2, magSqr(dudt_[i]));
-    }
+    forOwnedChunks
+    (
+        nOwned,
+        8*sphChunk,
+        [&](const label i) { aMax2 = max(aMax2, magSqr(dudt_[i])); }
+    );
     aMax2 = maxReduction_.reduce(aMax2, maxOp<scalar>());
     threadProfile::mark(threadProfile::acceleration);
 
@@ -588,6 +592,7 @@ void Foam::SPH::sphCloud::updateRates()
     }
     maxReduction_.setThreads(nThreads);
     countReduction_.setThreads(nThreads);
+    owned_.setThreads(nThreads);
     search_.setThreads(nThreads);
     pairCount_.setSize(nFluid_);
 

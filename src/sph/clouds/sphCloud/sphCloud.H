@@ -87,10 +87,14 @@ Usage
     neighbour list's displacement check, the list's rebuild when a particle
     moved more than half the skin since the last one (cellLinkedList), the
     wall boundary, the derived cloud's computeRates and the largest
-    acceleration, each loop shared out in small chunks (schedule dynamic:
-    a thread the operating system deschedules on a busy machine delays
-    only its chunk), with a barrier only where a loop reads what the one
-    before wrote.  With fewer than ompMinParticles particles the region
+    acceleration, each loop shared out in small chunks: the fluid loops
+    (pressure, volumes, the pair loop, acceleration) with forOwnedChunks
+    (each thread starts on the particles schedule(static) gives it in the
+    step's element-wise loops, so their data stays in its core's cache,
+    then takes the others' remaining chunks: ownedSchedule, sphOpenMP.H),
+    the others with schedule dynamic; either way a thread the operating
+    system deschedules on a busy machine delays only its chunk.  A barrier
+    only where a loop reads what the one before wrote.  With fewer than ompMinParticles particles the region
     runs on one thread (threads do not pay for so little work per step).
     The thread count of the steps is adaptive by default (adaptiveThreads:
     each step's wall time is measured, and fewer threads are used while
@@ -313,6 +317,10 @@ protected:
         //  values and counts (sphOpenMP.H)
         teamReduction<scalar> maxReduction_;
         teamReduction<label> countReduction_;
+
+        //- The particle loops of an evaluation: each thread on the same
+        //  particles from loop to loop, with stealing (sphOpenMP.H)
+        mutable ownedSchedule owned_;
 
         //- Particle output: one writer per entry of writeFormats
         PtrList<particleWriter> writers_;
@@ -766,6 +774,22 @@ public:
             kernelPairs& kernelScratch() const
             {
                 return kernelScratch_[threadNo()];
+            }
+
+            //- body(i) for i in [0, n), shared out by the threads of the
+            //  team like "#pragma omp for nowait" (no barrier at the end;
+            //  two such loops need a barrier between them): each thread
+            //  first on the range that schedule(static) gives it, then on
+            //  the rest of the others' (ownedSchedule, sphOpenMP.H)
+            template<class Body>
+            void forOwnedChunks
+            (
+                const label n,
+                const label chunk,
+                const Body& body
+            ) const
+            {
+                owned_.forChunks(n, chunk, body);
             }
 
             //- Fluid pressure from the equation of state (work-shared

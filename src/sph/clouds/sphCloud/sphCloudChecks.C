@@ -156,7 +156,9 @@ bool Foam::SPH::sphCloud::checkState()
     // storage order, whatever the thread count)
     label bad = labelMax;
 
-    #pragma omp parallel
+    // Serial below ompMinParticles, like the step's other regions (a
+    // region of 2 threads on a busy machine waits for a descheduled one)
+    #pragma omp parallel if (nFluid_ >= ompMinParticles_)
     {
         threadProfile::enter();
         #pragma omp for schedule(static) reduction(min:bad)

@@ -43,22 +43,55 @@ void Foam::SPH::sphCloud::rateFields(rateFieldRefs& f)
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
+namespace
+{
+
+//- k = r, element-wise inside keepRates' parallel region (k sized before)
+template<class Type>
+void copyShared(const Foam::List<Type>& r, Foam::List<Type>& k)
+{
+    const Foam::label n = r.size();
+    #pragma omp for schedule(static) nowait
+    for (Foam::label j = 0; j < n; ++j)
+    {
+        k[j] = r[j];
+    }
+}
+
+} // End anonymous namespace
+
+
 void Foam::SPH::sphCloud::keepRates()
 {
     rateFieldRefs f;
     rateFields(f);
 
+    // Sized here, copied by the threads (element-wise: the same on any
+    // thread count; a serial copy was 1.7 % of the 1-thread step at 1e5
+    // particles, threadProfile)
     keptScalarRates_.setSize(f.scalars.size());
     forAll(f.scalars, i)
     {
-        keptScalarRates_[i] = *f.scalars[i];
+        keptScalarRates_[i].setSize(f.scalars[i]->size());
     }
     keptVectorRates_.setSize(f.vectors.size());
     forAll(f.vectors, i)
     {
-        keptVectorRates_[i] = *f.vectors[i];
+        keptVectorRates_[i].setSize(f.vectors[i]->size());
     }
-    threadProfile::mark(threadProfile::keepRates);
+    #pragma omp parallel if (x_.size() >= ompMinParticles_)
+    {
+        threadProfile::enter();
+        forAll(f.scalars, i)
+        {
+            copyShared(*f.scalars[i], keptScalarRates_[i]);
+        }
+        forAll(f.vectors, i)
+        {
+            copyShared(*f.vectors[i], keptVectorRates_[i]);
+        }
+        threadProfile::mark(threadProfile::keepRates);
+    }
 }
 
 
