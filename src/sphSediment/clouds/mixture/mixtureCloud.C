@@ -141,6 +141,7 @@ Foam::SPH::mixtureCloud::mixtureCloud
      == dilutedContactType::reaction
     ),
     residualAlpha_(1e-6),
+    suctionStress_(0),
     clippedVolume_(0),
     maxSoundSpeed_(0),
     maxNuS_(0),
@@ -265,6 +266,33 @@ void Foam::SPH::mixtureCloud::initialiseSediment()
     if (poreWaterUnsaturated())
     {
         initialisePoreState();
+        suctionStress_ =
+            getBoundedOrDefault(dict_, "suctionStress", 0, 0, GREAT);
+        if (suctionStress_ > 0)
+        {
+            if (!stress_->active())
+            {
+                FatalIOErrorInFunction(dict_)
+                    << "suctionStress " << suctionStress_ << " in "
+                    << dict_.name() << " acts on the sediment's friction,"
+                    << " but sedimentStress is " << stress_->type() << nl
+                    << "    set suctionStress 0, or a sedimentStress model"
+                    << nl << exit(FatalIOError);
+            }
+            Info<< "    suctionStress " << suctionStress_ << " Pa (the"
+                << " unsaturated particles' friction at P^s + "
+                << suctionStress_ << ")" << nl;
+        }
+    }
+    else if (dict_.found("suctionStress"))
+    {
+        // The suction of menisci needs air in the pores: named with a
+        // saturated pore state it would do nothing without a word
+        FatalIOErrorInFunction(dict_)
+            << "suctionStress in " << dict_.name() << " applies to"
+            << " poreWater unsaturated only, but poreWater is saturated" << nl
+            << "    remove suctionStress, or set poreWater unsaturated"
+            << nl << exit(FatalIOError);
     }
 
     if (stress_->dilatant())
@@ -752,11 +780,18 @@ void Foam::SPH::mixtureCloud::updateClosures()
             // packing rate depends on it: mu^s of a particle without
             // contact pressure is 0 for muI (the clear water, most of a
             // scene's particles), the same value with magD = 0
+            // poreWater unsaturated with suctionStress: an unsaturated
+            // particle in contact takes its friction at P^s + sigma_s
+            // (Description: the moist sand's apparent cohesion)
+            const scalar PsFriction =
+                suctionStress_ > 0 && contact && wetting_[a] < 1
+              ? Ps_[a] + suctionStress_
+              : Ps_[a];
             const bool needRate =
-                stress_->viscosityNeedsShearRate(alphaS_[a], Ps_[a])
+                stress_->viscosityNeedsShearRate(alphaS_[a], PsFriction)
              || (packing_.size() && contact);
             const scalar magD = needRate ? skeletonShearRate(a, planar) : 0;
-            muS_[a] = stress_->viscosity(alphaS_[a], Ps_[a], magD);
+            muS_[a] = stress_->viscosity(alphaS_[a], PsFriction, magD);
 
             // Dilatancy: the structural packing moves with the plastic
             // strain of a contact network only

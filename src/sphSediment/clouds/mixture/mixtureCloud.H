@@ -193,6 +193,25 @@ Description
     extrapolations are unchanged; the lithostatic start counts only the
     sediment's layers and each particle's rank uses its own state's law;
     a wetted particle's water keeps its density.
+    Suction stress (suctionStress sigma_s [Pa], >= 0, default 0: off, not
+    evaluated; only with poreWater unsaturated): the apparent cohesion of
+    a moist sand.  Lu and Likos (2006, J. Geotech. Geoenviron. Eng. 132(2)
+    131-142) write the effective stress of an unsaturated soil as
+    sigma' = (sigma - u_a) - sigma_s, the suction stress sigma_s <= 0 the
+    capillary bond of the menisci (a few 0.1 to ~1 kPa in magnitude for a
+    sand; Lu, Godt and Wu 2010, Water Resour. Res. 46 W05515, its closed
+    form from the water retention curve).  Its shear strength is then
+    Coulomb's with the apparent cohesion c = |sigma_s| tan(phi).  Here an
+    unsaturated particle (omega < 1) in contact takes its friction at the
+    effective confinement P^s + sigma_s,
+        mu^s = viscosity(alpha^s, P^s + sigma_s, |D|),
+    so that its yield stress is mu(I) (P^s + sigma_s); once wetted
+    (omega = 1) the menisci are gone and so is sigma_s.  Simplifications:
+    sigma_s is one value for every unsaturated particle (no retention
+    curve, no dependence on the held water's state, which is the whole
+    pore water in this model); it enters the friction only, not the
+    contact-pressure gradient (a uniform internal stress, balanced by the
+    pore water's tension, pushes nothing); no tensile strength is added.
 
     A scene without a sediment phase (phases (water);) allocates none of
     the sediment fields and runs exactly the single-phase engine.
@@ -232,6 +251,9 @@ Usage
     poreWater       saturated;          // or unsaturated: the particles
                                         // of unsaturated.<sediment> = 1
                                         // start with air in their pores
+    suctionStress   0;                  // [Pa] >= 0, poreWater unsaturated
+                                        // only: the unsaturated grains'
+                                        // friction at P^s + suctionStress
     turbulence      laminar;            // or { type Smagorinsky; Cs 0.12; }
     turbulentDispersion none;           // or { type SchmidtNumber; sigmaC 0.5; }
     \endverbatim
@@ -325,6 +347,10 @@ private:
 
         //- Lower bound of alpha^s in divisions
         scalar residualAlpha_;
+
+        //- poreWater unsaturated: the suction stress sigma_s [Pa] of the
+        //  unsaturated particles' friction (0: none, the default)
+        scalar suctionStress_;
 
 
         // Sediment fields (allocated only with a sediment phase)
