@@ -678,3 +678,136 @@ TEST_CASE("poreWater unsaturated: the wetting state is restarted exactly; a stat
         CHECK(msg.find("missing") != std::string::npos);
     }
 }
+
+
+namespace
+{
+
+//- The column of the suction-stress test: sand (alpha^s 0.55, air in its
+//  pores) against the left wall of test/cases/submergedSlope, width W,
+//  height H, air elsewhere; suctionStress sigmaS (0: the keyword not
+//  named).  Runs 0.5 s; returns the largest horizontal displacement of a
+//  column particle [m]
+scalar columnDisplacement
+(
+    const word& name,
+    const scalar W,
+    const scalar H,
+    const scalar sigmaS,
+    scalar& gammaBulk,
+    scalar& mus
+)
+{
+    SPHtest::testCase tc("test/cases/submergedSlope", name);
+    tc.sphProperties().set("sedimentInitialisation", "lithostatic");
+    tc.sphProperties().set("poreWater", "unsaturated");
+    if (sigmaS > 0) tc.sphProperties().set("suctionStress", sigmaS);
+    const scalar alpha0 = 0.55;
+    auto inColumn = [=](const point& c) { return c.x() < W && c.y() < H; };
+    tc.setField("alpha.sediment", [=](const point& c) { return inColumn(c) ? alpha0 : 0.0; });
+    tc.setField("alpha.water", [=](const point& c) { return inColumn(c) ? 1 - alpha0 : 0.0; });
+    writeFlag(tc, [=](const point& c) { return inColumn(c) ? 1.0 : 0.0; });
+
+    autoPtr<SPH::sphCloud> cloudPtr = tc.makeCloud();
+    SPH::mixtureCloud& cloud = asMixture(cloudPtr.ref());
+    REQUIRE(cloud.nUnsaturated() == cloud.nFluid());
+    // Start positions by particle id (the cloud reorders its particles)
+    Map<point> x0;
+    for (label i = 0; i < cloud.nFluid(); ++i)
+    {
+        x0.set(cloud.id()[i], cloud.x()[i]);
+    }
+    scalar alphaMean = 0;
+    for (label i = 0; i < cloud.nFluid(); ++i) alphaMean += cloud.alphaS()[i];
+    alphaMean /= cloud.nFluid();
+    gammaBulk =
+        (alphaMean*cloud.sediment().rho() + (1 - alphaMean)*cloud.water().rho())
+       *mag(cloud.g());
+    mus = tc.sphProperties().subDict("sedimentStress").get<scalar>("mus");
+
+    tc.run(cloud, 0.5, [](const SPH::sphCloud&){});
+
+    scalar maxDx = 0;
+    for (label i = 0; i < cloud.nFluid(); ++i)
+    {
+        maxDx = max(maxDx, cloud.x()[i].x() - x0[cloud.id()[i]].x());
+    }
+    return maxDx;
+}
+
+} // End anonymous namespace
+
+
+TEST_CASE("suctionStress: a moist vertical face below the depth at which its face yields stands; a cohesionless one and one three times the critical height of a Coulomb wedge fail", "[mixture][unsaturated][physics]")
+{
+    // The model's skeleton stress is -P^s I + 2 mu^s D, its yield
+    // tau = mu(I) (P^s + sigma_s) with the suction stress (Description;
+    // Lu and Likos 2006), tau = mu^s |D| the deviator's magnitude.  In 2D
+    // ((sigma_1 - sigma_3)/2 = tau, (sigma_1 + sigma_3)/2 = -P^s) this is
+    // Mohr-Coulomb's criterion with sin(phi_e) = mus and the cohesion
+    // c_e = mus sigma_s/cos(phi_e).
+    // - Stands: at a vertical face the horizontal stress vanishes, so the
+    //   Rankine state there has P^s = tau = gamma z/2 (gamma the bulk unit
+    //   weight, z the depth): the face yields below the depth
+    //       z_c = 2 mus sigma_s/(gamma (1 - mus)),
+    //   and no point of a face of height H < z_c reaches yield.  Here
+    //   z_c = 2 H: every particle moves less than dp/4 in 0.5 s (the
+    //   regularised creep at |D| ~ Dsmall tau/tau_y is a fraction of it).
+    // - Fails: a Coulomb wedge (Culmann's plane through the toe) of a
+    //   vertical face slides above H_c = 4 c_e tan(45 deg + phi_e/2)/gamma
+    //   (an upper bound of the critical height); H = 3 H_c here, and
+    //   without suction (H_c = 0): the face runs out by more than 2 dp in
+    //   0.5 s.
+    // The column: 0.04 m wide (10 dp), H 0.06 m (15 dp) against the left
+    // wall, in air.
+    const scalar W = 0.04, H = 0.06, dp = 0.004;
+    scalar gamma = 0, mus = 0;
+    const scalar dxNone = columnDisplacement("suctionNone", W, H, 0, gamma, mus);
+    const scalar phiE = std::asin(mus);
+    const scalar sigmaStand = 2*H*gamma*(1 - mus)/(2*mus);
+    const scalar HcPerSigma =
+        4*mus/std::cos(phiE)*std::tan(0.25*constant::mathematical::pi + 0.5*phiE)
+       /gamma;
+    const scalar sigmaFail = H/(3*HcPerSigma);
+    scalar g2, m2;
+    const scalar dxStand =
+        columnDisplacement("suctionStand", W, H, sigmaStand, g2, m2);
+    const scalar dxFail =
+        columnDisplacement("suctionFail", W, H, sigmaFail, g2, m2);
+    WARN("bulk unit weight " << gamma << " N/m3, mus " << mus
+        << "; largest x displacement at 0.5 s: cohesionless " << dxNone/dp
+        << " dp; sigma_s " << sigmaStand << " Pa (z_c = 2 H) " << dxStand/dp
+        << " dp; sigma_s " << sigmaFail << " Pa (H = 3 H_c, H/z_c "
+        << H/(2*mus*sigmaFail/(gamma*(1 - mus))) << ") " << dxFail/dp
+        << " dp");
+    CHECK(dxNone > 2*dp);
+    CHECK(dxStand < 0.25*dp);
+    CHECK(dxFail > 2*dp);
+}
+
+
+TEST_CASE("suctionStress: bad input stops with FatalIOError", "[mixture][unsaturated][input]")
+{
+    // Named with poreWater saturated (no menisci: it would do nothing)
+    {
+        SPHtest::testCase tc("test/cases/submergedSlope", "suctionSaturated");
+        tc.sphProperties().set("suctionStress", 500.0);
+        SPHtest::checkNames
+        (
+            SPHtest::ioErrorOf([&]{ tc.makeCloud(); }),
+            {"suctionStress", "poreWater unsaturated", "saturated"}
+        );
+    }
+    // Negative
+    {
+        SPHtest::testCase tc("test/cases/submergedSlope", "suctionNegative");
+        tc.sphProperties().set("poreWater", "unsaturated");
+        tc.sphProperties().set("suctionStress", -1.0);
+        writeFlag(tc, [](const point&) { return 0.0; });
+        SPHtest::checkNames
+        (
+            SPHtest::ioErrorOf([&]{ tc.makeCloud(); }),
+            {"suctionStress", "-1"}
+        );
+    }
+}
