@@ -661,6 +661,22 @@ TEST_CASE("poreWater unsaturated: the wetting state is restarted exactly; a stat
         CHECK(b.nUnsaturated() == nUnsat);
     }
 
+    SECTION("suctionStress is read on a restart too")
+    {
+        SPHtest::testCase tc("test/cases/sedimentBed", "unsaturatedRestartSuction");
+        setBed(tc, true);
+        tc.sphProperties().set("suctionStress", 300.0);
+        autoPtr<SPH::sphCloud> first = tc.makeCloud();
+        CHECK(asMixture(first.ref()).suctionStress() == 300);
+        tc.run(first.ref(), 0.002, [](const SPH::sphCloud&){});
+        first->writeState();
+        first.clear();
+
+        autoPtr<SPH::sphCloud> second = tc.makeCloud();
+        REQUIRE(second->restarted());
+        CHECK(asMixture(second.ref()).suctionStress() == 300);
+    }
+
     SECTION("a state written without it")
     {
         SPHtest::testCase tc("test/cases/sedimentBed", "unsaturatedRestartNone");

@@ -195,6 +195,7 @@ Foam::SPH::mixtureCloud::mixtureCloud
         }
         residualAlpha_ =
             getBoundedOrDefault(dict, "residualAlpha", 1e-6, 0, 0.1, false, true);
+        readSuctionStress();
 
         Info<< "    dragIntegration "
             << dragIntegrationNames[dragIntegration_] << nl
@@ -225,6 +226,42 @@ Foam::SPH::mixtureCloud::mixtureCloud
 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::SPH::mixtureCloud::readSuctionStress()
+{
+    // Read at construction, so that a restart has it too
+    if (!poreWaterUnsaturated())
+    {
+        if (dict_.found("suctionStress"))
+        {
+            // The suction of menisci needs air in the pores: named with a
+            // saturated pore state it would do nothing without a word
+            FatalIOErrorInFunction(dict_)
+                << "suctionStress in " << dict_.name() << " applies to"
+                << " poreWater unsaturated only, but poreWater is saturated"
+                << nl << "    remove suctionStress, or set poreWater"
+                << " unsaturated" << nl << exit(FatalIOError);
+        }
+        return;
+    }
+    suctionStress_ = getBoundedOrDefault(dict_, "suctionStress", 0, 0, GREAT);
+    if (suctionStress_ > 0 && !stress_->active())
+    {
+        FatalIOErrorInFunction(dict_)
+            << "suctionStress " << suctionStress_ << " in " << dict_.name()
+            << " acts on the sediment's friction, but sedimentStress is "
+            << stress_->type() << nl
+            << "    set suctionStress 0, or a sedimentStress model" << nl
+            << exit(FatalIOError);
+    }
+    if (suctionStress_ > 0)
+    {
+        Info<< "    suctionStress " << suctionStress_ << " Pa (the"
+            << " unsaturated particles' friction at P^s + "
+            << suctionStress_ << ")" << nl;
+    }
+}
+
 
 void Foam::SPH::mixtureCloud::initialiseSediment()
 {
@@ -266,33 +303,6 @@ void Foam::SPH::mixtureCloud::initialiseSediment()
     if (poreWaterUnsaturated())
     {
         initialisePoreState();
-        suctionStress_ =
-            getBoundedOrDefault(dict_, "suctionStress", 0, 0, GREAT);
-        if (suctionStress_ > 0)
-        {
-            if (!stress_->active())
-            {
-                FatalIOErrorInFunction(dict_)
-                    << "suctionStress " << suctionStress_ << " in "
-                    << dict_.name() << " acts on the sediment's friction,"
-                    << " but sedimentStress is " << stress_->type() << nl
-                    << "    set suctionStress 0, or a sedimentStress model"
-                    << nl << exit(FatalIOError);
-            }
-            Info<< "    suctionStress " << suctionStress_ << " Pa (the"
-                << " unsaturated particles' friction at P^s + "
-                << suctionStress_ << ")" << nl;
-        }
-    }
-    else if (dict_.found("suctionStress"))
-    {
-        // The suction of menisci needs air in the pores: named with a
-        // saturated pore state it would do nothing without a word
-        FatalIOErrorInFunction(dict_)
-            << "suctionStress in " << dict_.name() << " applies to"
-            << " poreWater unsaturated only, but poreWater is saturated" << nl
-            << "    remove suctionStress, or set poreWater unsaturated"
-            << nl << exit(FatalIOError);
     }
 
     if (stress_->dilatant())
@@ -779,8 +789,8 @@ void Foam::SPH::mixtureCloud::updateClosures()
             // The shear rate (a neighbour pass) only where mu^s or the
             // packing rate depends on it: mu^s of a particle without
             // contact pressure is 0 for muI (the clear water, most of a
-            // scene's particles), the same value with magD = 0
-            // poreWater unsaturated with suctionStress: an unsaturated
+            // scene's particles), the same value with magD = 0.
+            // suctionStress (poreWater unsaturated): an unsaturated
             // particle in contact takes its friction at P^s + sigma_s
             // (Description: the moist sand's apparent cohesion)
             const scalar PsFriction =

@@ -198,10 +198,12 @@ Description
     a moist sand.  Lu and Likos (2006, J. Geotech. Geoenviron. Eng. 132(2)
     131-142) write the effective stress of an unsaturated soil as
     sigma' = (sigma - u_a) - sigma_s, the suction stress sigma_s <= 0 the
-    capillary bond of the menisci (a few 0.1 to ~1 kPa in magnitude for a
-    sand; Lu, Godt and Wu 2010, Water Resour. Res. 46 W05515, its closed
-    form from the water retention curve).  Its shear strength is then
-    Coulomb's with the apparent cohesion c = |sigma_s| tan(phi).  Here an
+    capillary bond of the menisci (Lu, Godt and Wu 2010, Water Resour.
+    Res. 46 W05515: in closed form from the water retention curve); for a
+    sand of diameter d in the pendular state Rumpf's (1962) tensile
+    strength ((1 - n)/n) pi gamma_lv/d estimates its magnitude (920 Pa at
+    d 0.3 mm, n 0.45).  Its shear strength is then Coulomb's with the
+    apparent cohesion c = |sigma_s| tan(phi).  Here an
     unsaturated particle (omega < 1) in contact takes its friction at the
     effective confinement P^s + sigma_s,
         mu^s = viscosity(alpha^s, P^s + sigma_s, |D|),
@@ -443,6 +445,10 @@ private:
         //- The poreWater entry is unsaturated (FatalIOError for a word
         //  other than saturated or unsaturated)
         bool poreWaterUnsaturated() const;
+
+        //- Read suctionStress (poreWater unsaturated only; FatalIOError
+        //  if named otherwise, negative, or without a stress model)
+        void readSuctionStress();
 
         //- poreWater unsaturated: the flag field unsaturated.<sediment>,
         //  the unsaturated particles' water at rho0 and p = 0
@@ -700,6 +706,9 @@ public:
         //- The wetting progress omega (1 saturated; empty with poreWater
         //  saturated)
         const scalarField& wetting() const noexcept { return wetting_; }
+
+        //- The suction stress sigma_s [Pa] (0 unless suctionStress named)
+        scalar suctionStress() const noexcept { return suctionStress_; }
 
         //- The wetted length L (poreWater unsaturated; empty otherwise)
         const scalarField& wetLength() const noexcept { return wetLength_; }
