@@ -8,6 +8,8 @@
 #include "mixtureCloud.H"
 #include "unitConversion.H"
 #include "coulombWedge.H"
+#include "OFstream.H"
+#include "DynamicList.H"
 
 using namespace Foam;
 
@@ -336,4 +338,151 @@ TEST_CASE("dilatancy: the structural packing is restarted exactly; a state witho
         CHECK(msg.find("packing.sediment") != std::string::npos);
         CHECK(msg.find("missing") != std::string::npos);
     }
+}
+
+
+TEST_CASE("dilatancy porePressure consolidation: a suction in a bed drains through its face at Terzaghi's rate, the total stress unchanged", "[mixture][physics][dilatancy][consolidation]")
+{
+    // Terzaghi's consolidation of a layer of height h, impermeable floor,
+    // drained top, uniform initial excess pore pressure p0: the mean
+    // excess pressure decays as sum_m 2/M^2 exp(-M^2 c_v t/h^2),
+    // M = (2m + 1) pi/2, i.e. at exp(-pi^2 c_v t/(4 h^2)) once
+    // c_v t/h^2 > 0.2 (the next mode 9 times faster).  The packed bed
+    // (test/cases/sedimentBed, dp 4 mm, 10 rows) without gravity (a
+    // uniform skeleton: one c_v), coarse sand (d 3 mm: c_v ~ 1e-2 m2/s)
+    // and K 1e-9 (no dilatancy source: the drainage alone); clear water
+    // above is the drained face.
+    struct result
+    {
+        List<scalar> t, meanPe;
+        scalar cv, yTop, sumPs;
+        label nBed;
+    };
+    auto runBed = [](const word& name, const scalar p0, const scalar endTime)
+    {
+        SPHtest::testCase tc("test/cases/sedimentBed", name);
+        {
+            OFstream os(tc.dir()/"constant"/"g");
+            os  << "FoamFile { version 2.0; format ascii;"
+                << " class uniformDimensionedVectorField; object g; }" << nl
+                << "dimensions [0 1 -2 0 0 0 0];" << nl
+                << "value (0 0 0);" << nl;
+        }
+        tc.sphProperties().subDict("equationOfState").set("c0", 10.0);
+        tc.sphProperties().set("sedimentInitialisation", word("given"));
+        tc.sphProperties().subDict("sediment").set("d", 3e-3);
+        dictionary d;
+        d.add("type", word("PailhaPouliquen"));
+        d.add("K", 1e-9);
+        d.add("porePressure", word("consolidation"));
+        tc.sphProperties().set("dilatancy", d);
+        const scalar alpha = 0.52, bedHeight = 0.04;
+        tc.setField("alpha.sediment", [&](const point& c)
+        {
+            return c.y() < bedHeight ? alpha : 0.0;
+        });
+        tc.setField("alpha.water", [&](const point& c)
+        {
+            return c.y() < bedHeight ? 1 - alpha : 1.0;
+        });
+
+        autoPtr<SPH::sphCloud> cloudPtr = tc.makeCloud();
+        SPH::mixtureCloud& cloud =
+            dynamic_cast<SPH::mixtureCloud&>(cloudPtr.ref());
+        REQUIRE(cloud.poreExcess().size() == cloud.x().size());
+
+        result r;
+        r.yTop = 0;
+        r.nBed = 0;
+        for (label i = 0; i < cloud.nFluid(); ++i)
+        {
+            if (cloud.alphaS()[i] >= 0.5)
+            {
+                cloud.poreExcessRef()[i] = p0;
+                r.yTop = max(r.yTop, cloud.x()[i].y());
+                ++r.nBed;
+            }
+        }
+        DynamicList<scalar> t, pe;
+        scalar sumCv = 0;
+        label nCv = 0;
+        tc.run(cloudPtr.ref(), endTime, [&](const SPH::sphCloud&)
+        {
+            scalar sum = 0;
+            label n = 0;
+            for (label i = 0; i < cloud.nFluid(); ++i)
+            {
+                if (cloud.alphaS()[i] >= 0.5)
+                {
+                    sum += cloud.poreExcess()[i];
+                    sumCv += cloud.consolidationCoeff()[i];
+                    ++nCv;
+                    ++n;
+                }
+            }
+            t.append(tc.runTime().value());
+            pe.append(n ? sum/n : 0);
+        });
+        r.t = t;
+        r.meanPe = pe;
+        r.cv = nCv ? sumCv/nCv : 0;
+        r.sumPs = 0;
+        for (label i = 0; i < cloud.nFluid(); ++i)
+        {
+            r.sumPs += cloud.Ps()[i] + cloud.p()[i];
+        }
+        return r;
+    };
+
+    const scalar p0 = -50;
+    // a first short run for c_v, then to T_v = 1 with the drained
+    // boundary as far as the first clear row
+    const result probe = runBed("consolidationProbe", p0, 0.002);
+    const scalar dp = 0.004;
+    const scalar hFace = probe.yTop + 0.5*dp, hClear = probe.yTop + dp;
+    const scalar endTime = sqr(hClear)/probe.cv;
+    INFO("c_v " << probe.cv << " m2/s, h " << hFace << " - " << hClear
+        << " m, end " << endTime << " s");
+    REQUIRE(probe.cv > 1e-3);
+    REQUIRE(endTime < 0.5);
+    const result r = runBed("consolidation", p0, endTime);
+
+    auto at = [&](const scalar time)
+    {
+        label k = 0;
+        while (k + 1 < r.t.size() && r.t[k] < time) ++k;
+        return r.meanPe[k];
+    };
+    // the decay rate between T_v = 0.3 and 0.8 (h = hClear)
+    const scalar t1 = 0.3*sqr(hClear)/r.cv, t2 = 0.8*sqr(hClear)/r.cv;
+    const scalar m1 = at(t1), m2 = at(t2);
+    const scalar rate = log(m1/m2)/(t2 - t1);
+    const scalar ratePi = sqr(constant::mathematical::pi)*r.cv/4;
+    WARN
+    (
+        "consolidation: c_v " << r.cv << " m2/s, mean p_e " << at(0)
+     << " -> " << m1 << " (t " << t1 << " s) -> " << m2 << " (t " << t2
+     << " s); decay rate " << rate << " 1/s against Terzaghi's "
+     << ratePi/sqr(hClear) << " (h " << hClear << ") - "
+     << ratePi/sqr(hFace) << " (h " << hFace << ")"
+    );
+    // suction kept negative, decaying
+    CHECK(m1 < 0);
+    CHECK(m2 < 0);
+    CHECK(m1 < m2);
+    // Terzaghi's first mode, the drained boundary between the bed's face
+    // and the first clear row, 10 % for the SPH Laplacian's truncation
+    CHECK(rate > ratePi/sqr(hClear)/1.1);
+    CHECK(rate < ratePi/sqr(hFace)*1.1);
+
+    // The total stress (the momentum's p + P^s) does not see p_e: the
+    // same bed without the suction, summed over the particles
+    const result zero = runBed("consolidationZero", 0, endTime);
+    WARN
+    (
+        "total stress sum p + P^s: with the suction " << r.sumPs
+     << " Pa, without " << zero.sumPs << " Pa, suction sum "
+     << p0*r.nBed << " Pa"
+    );
+    CHECK(mag(r.sumPs - zero.sumPs) < 0.01*mag(p0)*r.nBed);
 }

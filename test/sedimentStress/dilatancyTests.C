@@ -352,3 +352,86 @@ TEST_CASE("bad dilatancy input stops with FatalIOError", "[sedimentStress][dilat
     CHECK_NOTHROW(withDilatancy(ph, "muI", PailhaPouliquen()));
     CHECK_NOTHROW(withDilatancy(ph, "muIv", PailhaPouliquen()));
 }
+
+
+TEST_CASE("dilatancy porePressure consolidation: the undrained suction is the contact form's rise of P^s; c_v = M k/eta", "[sedimentStress][dilatancy][consolidation]")
+{
+    // With porePressure consolidation the plastic volume change loads the
+    // pore water instead of the contact network.  Undrained (no flow), the
+    // suction generated over a small plastic step must equal, with the
+    // opposite sign, the rise of P^s that the contact form gives at the
+    // same alpha^s (the total stress the same in both), to first order.
+    const phases ph;
+    dictionary c;
+    c.add("porePressure", word("consolidation"));
+    const auto contact = withDilatancy(ph, "muI", PailhaPouliquen());
+    const auto consolidation = withDilatancy(ph, "muI", PailhaPouliquen(c));
+    CHECK_FALSE(contact->dilatancy().consolidation());
+    CHECK(consolidation->dilatancy().consolidation());
+
+    label nChecked = 0;
+    for (const statePoint& s : points)
+    {
+        if (s.alpha < 0.55) continue;           // elastic packing below onset
+        INFO("alpha " << s.alpha << " Ps " << s.Ps << " |D| " << s.magD);
+        // a structural packing a little below alpha^s: an elastic strain
+        const scalar alpha0 = s.alpha - 0.02;
+        const scalar e = contact->elasticPacking(s.alpha, alpha0);
+        const scalar rate = contact->packingRate(s.alpha, s.Ps, s.magD);
+        CHECK(consolidation->packingRate(s.alpha, s.Ps, s.magD) == rate);
+        const scalar dt = 1e-7/max(mag(rate), SMALL);
+        const scalar dPsContact =
+            contact->pressure(contact->elasticPacking(s.alpha, alpha0 + dt*rate))
+          - contact->pressure(e);
+        const scalar dpe =
+            dt*SPH::dilatancyModel::undrainedPoreRate
+            (
+                contact->pressureModulus(e), rate
+            );
+        // suction where the skeleton dilates (rate < 0), excess pressure
+        // where it contracts
+        CHECK(dpe*rate >= 0);
+        CHECK(dpe == Approx(-dPsContact).epsilon(1e-4));
+        ++nChecked;
+    }
+    CHECK(nChecked >= 4);
+
+    // c_v = M k/eta, M = alpha^s dP/dalpha^s (the constrained modulus of
+    // the skeleton, dP/d(volumetric strain)), k/eta = (1 - alpha^s)^2/beta
+    // of the water's momentum (1 - alpha^s) grad p = beta (u^s - u^f) and
+    // the flux q = (1 - alpha^s)(u^f - u^s)
+    const scalar alpha = 0.56, modulus = 2.3e4, beta0 = 1.7e6;
+    const scalar kOverEta = sqr(1 - alpha)/beta0;
+    CHECK
+    (
+        SPH::dilatancyModel::consolidationCoefficient(alpha, modulus, beta0)
+     == Approx(alpha*modulus*kOverEta).epsilon(1e-14)
+    );
+    CHECK(SPH::dilatancyModel::consolidationCoefficient(alpha, modulus, 0) == 0);
+}
+
+
+TEST_CASE("bad porePressure input stops with FatalIOError", "[sedimentStress][dilatancy][consolidation][selection]")
+{
+    const phases ph;
+    dictionary bad;
+    bad.add("porePressure", word("undrained"));
+    const std::string msg =
+        ioErrorOf([&]{ withDilatancy(ph, "muI", PailhaPouliquen(bad)); });
+    INFO(msg);
+    REQUIRE_FALSE(msg.empty());
+    for (const word& w : wordList({"porePressure", "undrained", "contact", "consolidation"}))
+    {
+        INFO(w);
+        CHECK(msg.find(w) != std::string::npos);
+    }
+
+    dictionary none;
+    none.add("type", word("none"));
+    none.add("porePressure", word("consolidation"));
+    const std::string msgNone =
+        ioErrorOf([&]{ withDilatancy(ph, "muI", none); });
+    INFO(msgNone);
+    CHECK(msgNone.find("porePressure consolidation") != std::string::npos);
+    CHECK(msgNone.find("PailhaPouliquen") != std::string::npos);
+}

@@ -307,6 +307,39 @@ void Foam::SPH::mixtureCloud::initialisePacking()
     {
         packing_[i] = max(alphaS_[i], alphaContact);
     }
+    if (stress_->dilatancy().consolidation())
+    {
+        // Drained at the start: no excess pore pressure
+        poreExcess_.setSize(n, 0);
+        dporeExcessdt_.setSize(n, 0);
+        consolidationCoeff_.setSize(n, 0);
+    }
+}
+
+
+Foam::scalar Foam::SPH::mixtureCloud::poreExcessDrainage(const label a) const
+{
+    // div(c_v grad p_e), the SPH Laplacian of the dispersion term over the
+    // fluid neighbours (walls: no flux); a neighbour without contact
+    // network is drained water, p_e = 0 at the skeleton's c_v
+    const scalar alphaContact = stress_->alphaMinFriction();
+    const scalar eta2 = 0.01*h_*h_;
+    kernelPairs& pairs = kernelScratch();
+    gatherKernelPairs(a, nFluid_, true, pairs);
+    const scalar pA = poreExcess_[a];
+    const scalar cA = consolidationCoeff_[a];
+    scalar sum = 0;
+    for (label k = 0; k < pairs.size(); ++k)
+    {
+        const label b = pairs.b[k];
+        const bool drained = alphaS_[b] < alphaContact;
+        const scalar cB = drained ? cA : consolidationCoeff_[b];
+        const scalar pB = drained ? 0 : poreExcess_[b];
+        sum +=
+            V_[b]*(cA + cB)*(pA - pB)*pairs.f[k]*pairs.r2[k]
+           /(pairs.r2[k] + eta2);
+    }
+    return sum;
 }
 
 
@@ -630,7 +663,7 @@ void Foam::SPH::mixtureCloud::updateClosures()
 
     // Fluid: volume, normal stress, drag, the fastest acoustic mode; shear
     // rate for mu^s
-    scalar maxSound2 = 0, maxNu = 0, maxLambda = 0;
+    scalar maxSound2 = 0, maxNu = 0, maxLambda = 0, maxCv = 0;
     label nContact = 0, nDiluted = 0;
     const scalar c0Sqr = sqr(eos_->c0());
 
@@ -677,8 +710,21 @@ void Foam::SPH::mixtureCloud::updateClosures()
             beta_[a]/(alphaF*rho_[a]) + beta_[a]/(max(alpha, residualAlpha_)*rhoS);
         maxLambda = max(maxLambda, lambda);
 
-        const scalar csSqr =
-            stress_->active() ? stress_->pressureModulus(packing)/rhoS : 0;
+        const scalar modulus =
+            stress_->active() ? stress_->pressureModulus(packing) : 0;
+        const scalar csSqr = modulus/rhoS;
+        if (poreExcess_.size())
+        {
+            // porePressure consolidation: c_v of the grains in contact
+            consolidationCoeff_[a] =
+                alpha >= stress_->alphaMinFriction()
+              ? dilatancyModel::consolidationCoefficient
+                (
+                    alpha, modulus, drag_->K(alpha, 0)
+                )
+              : 0;
+            maxCv = max(maxCv, consolidationCoeff_[a]);
+        }
         maxSound2 =
             max(maxSound2, fastWaveSpeedSqr(c0Sqr, csSqr, alpha, rho_[a]/rhoS));
     }
@@ -756,16 +802,35 @@ void Foam::SPH::mixtureCloud::updateClosures()
                 stress_->viscosityNeedsShearRate(alphaS_[a], Ps_[a])
              || (packing_.size() && contact);
             const scalar magD = needRate ? skeletonShearRate(a, planar) : 0;
-            muS_[a] = stress_->viscosity(alphaS_[a], Ps_[a], magD);
+            // The friction's normal stress: P^s, or the effective stress
+            // with porePressure consolidation
+            const scalar PsFriction = frictionPressure(a);
+            muS_[a] = stress_->viscosity(alphaS_[a], PsFriction, magD);
 
             // Dilatancy: the structural packing moves with the plastic
             // strain of a contact network only
             if (packing_.size())
             {
                 dpackingdt_[a] =
-                    alphaS_[a] >= stress_->alphaMinFriction()
-                  ? stress_->packingRate(alphaS_[a], Ps_[a], magD)
+                    contact
+                  ? stress_->packingRate(alphaS_[a], PsFriction, magD)
                   : 0;
+            }
+            if (poreExcess_.size())
+            {
+                // porePressure consolidation: the plastic volume change is
+                // the pore pressure's source; alpha_0 stays (P^s follows
+                // the grains' packing)
+                dporeExcessdt_[a] =
+                    contact
+                  ? dilatancyModel::undrainedPoreRate
+                    (
+                        stress_->pressureModulus(contactPacking(a)),
+                        dpackingdt_[a]
+                    )
+                  + poreExcessDrainage(a)
+                  : 0;
+                dpackingdt_[a] = 0;
             }
             maxNu = max(maxNu, muS_[a]/(max(alphaS_[a], 0.1)*rhoS));
         }
@@ -791,6 +856,12 @@ void Foam::SPH::mixtureCloud::updateClosures()
     maxSound2 = maxReduction_.reduce(maxSound2, maxOp<scalar>());
     maxNu = maxReduction_.reduce(maxNu, maxOp<scalar>());
     maxLambda = maxReduction_.reduce(maxLambda, maxOp<scalar>());
+    if (poreExcess_.size())
+    {
+        maxCv = maxReduction_.reduce(maxCv, maxOp<scalar>());
+        #pragma omp master
+        maxConsolidationCoeff_ = maxCv;
+    }
     nContact = countReduction_.reduce(nContact, plusOp<label>());
     if (dilutedReaction_)
     {
@@ -816,6 +887,13 @@ void Foam::SPH::mixtureCloud::updateClosures()
             countEvaluations
             (
                 termName("dilatancy", stress_->dilatancy().type()), nContact
+            );
+        }
+        if (poreExcess_.size())
+        {
+            countEvaluations
+            (
+                termName("dilatancyPorePressure", "consolidation"), nContact
             );
         }
     }
@@ -1455,6 +1533,12 @@ void Foam::SPH::mixtureCloud::reorderFluid(const labelList& newToOld)
         permuteFirst(packing_, newToOld);
         permuteFirst(dpackingdt_, newToOld);
     }
+    if (poreExcess_.size())
+    {
+        permuteFirst(poreExcess_, newToOld);
+        permuteFirst(dporeExcessdt_, newToOld);
+        permuteFirst(consolidationCoeff_, newToOld);
+    }
     if (wetting_.size())
     {
         permuteFirst(wetting_, newToOld);
@@ -1492,6 +1576,12 @@ void Foam::SPH::mixtureCloud::compactFluid(const boolList& keep)
             compactFirst(packing_, keep);
             compactFirst(dpackingdt_, keep);
         }
+        if (poreExcess_.size())
+        {
+            compactFirst(poreExcess_, keep);
+            compactFirst(dporeExcessdt_, keep);
+            compactFirst(consolidationCoeff_, keep);
+        }
         if (wetting_.size())
         {
             compactFirst(wetting_, keep);
@@ -1528,6 +1618,13 @@ void Foam::SPH::mixtureCloud::collectOutputFields
     {
         f.scalars.insert(sediment_->fieldName("packing"), &packing_);
     }
+    if (poreExcess_.size())
+    {
+        f.scalars.insert
+        (
+            sediment_->fieldName("porePressureExcess"), &poreExcess_
+        );
+    }
     if (wetting_.size())
     {
         f.scalars.insert(sediment_->fieldName("wetting"), &wetting_);
@@ -1562,6 +1659,13 @@ Foam::wordList Foam::SPH::mixtureCloud::activeTerms() const
     if (stress_->dilatant())
     {
         terms.append(termName("dilatancy", stress_->dilatancy().type()));
+        if (stress_->dilatancy().consolidation())
+        {
+            terms.append
+            (
+                termName("dilatancyPorePressure", "consolidation")
+            );
+        }
     }
     if (dispersion_->active())
     {
@@ -1616,6 +1720,8 @@ Foam::label Foam::SPH::mixtureCloud::nSedimentFields() const
             V_.size(), Ps_.size(), muS_.size(), beta_.size(),
             shearRate_.size(), label(shearPull_.size()),
             packing_.size(), dpackingdt_.size(), packing0_.size(),
+            poreExcess_.size(), dporeExcessdt_.size(), poreExcess0_.size(),
+            consolidationCoeff_.size(),
             wetting_.size(), dwettingdt_.size(), wetting0_.size(),
             wetLength_.size(), wetLengthNext_.size()
         }
@@ -1641,6 +1747,10 @@ void Foam::SPH::mixtureCloud::storeOldState()
     if (packing_.size())
     {
         packing0_ = packing_;
+    }
+    if (poreExcess_.size())
+    {
+        poreExcess0_ = poreExcess_;
     }
     if (wetting_.size())
     {
@@ -1727,6 +1837,21 @@ void Foam::SPH::mixtureCloud::advanceFields(const scalar dt, const bool fromOld)
         }
     }
 
+    if (poreExcess_.size())
+    {
+        // p_e from its start value; 0 without contact network (drained),
+        // at most P^s (a liquefied skeleton carries nothing)
+        const scalarField& startValue = fromOld ? poreExcess0_ : poreExcess_;
+        const scalar alphaContact = stress_->alphaMinFriction();
+        for (label i = 0; i < nFluid_; ++i)
+        {
+            poreExcess_[i] =
+                alphaS_[i] >= alphaContact
+              ? min(startValue[i] + dt*dporeExcessdt_[i], Ps_[i])
+              : 0;
+        }
+    }
+
     if (wetting_.size())
     {
         advanceWetting(dt, fromOld);
@@ -1753,6 +1878,16 @@ Foam::scalar Foam::SPH::mixtureCloud::deltaT(const scalar maxDeltaT)
     {
         dt = 0.125*sqr(h_)/maxNuS_;
         deltaTLimiter_ = "sediment viscosity";
+    }
+    // porePressure consolidation: explicit drainage of p_e
+    if
+    (
+        maxConsolidationCoeff_ > VSMALL
+     && 0.125*sqr(h_)/maxConsolidationCoeff_ < dt
+    )
+    {
+        dt = 0.125*sqr(h_)/maxConsolidationCoeff_;
+        deltaTLimiter_ = "pore pressure drainage";
     }
     // Explicit diffusion of alpha^s by the turbulent dispersion
     const scalar maxDt = dispersion_->diffusivity(maxNut_);

@@ -141,6 +141,22 @@ Description
     continuity and drag give it.  Without a dilatancy none of this is
     allocated or evaluated.
 
+    Dilatancy with porePressure consolidation (dilatancyModel.H): alpha_0
+    keeps its initial value (P^s follows the grains' packing) and each
+    fluid particle carries instead the excess pore pressure p_e of the
+    plastic volume change (output porePressureExcess.<sediment>, restart
+    state),
+        D p_e/Dt = P_c'(e) D alpha_0/Dt|flow rule
+                 + sum_b V_b (c_a + c_b)(p_e,a - p_e,b) F r^2/(r^2 + 0.01 h^2)
+    (the SPH Laplacian of the dispersion term, over the contact
+    neighbours b; a neighbour without contact network, alpha^s <
+    alphaMinFriction, is drained water, p_e,b = 0 with c_b = c_a; walls
+    carry no flux), c_v = consolidationCoefficient of the particle's
+    alpha^s, modulus and zero-slip drag; p_e = 0 where alpha^s <
+    alphaMinFriction, bounded above by P^s; the friction law acts on
+    P^s - p_e >= 0.  Explicit: dt <= 0.125 h^2/max c_v (the dispersion's
+    bound).  Without it nothing of p_e is allocated or evaluated.
+
     Acoustic step limit (soundSpeed): dt <= CFL h/(c + |u|max), c the
     fastest linear wave of the mixture's equations as the cloud integrates
     them (drag-free, about a uniform state at rest, a = alpha/(1 - alpha),
@@ -350,6 +366,15 @@ private:
             scalarField dpackingdt_;
             scalarField packing0_;
 
+            // Dilatancy with porePressure consolidation only: the excess
+            // pore pressure p_e, its rate, start value and the particle's
+            // consolidation coefficient c_v
+            scalarField poreExcess_;
+            scalarField dporeExcessdt_;
+            scalarField poreExcess0_;
+            scalarField consolidationCoeff_;
+            scalar maxConsolidationCoeff_ = 0;
+
             // poreWater unsaturated only: the wetting progress omega (1:
             // saturated), its rate and start value, the wetted length L
             // and the L a particle gets when it is wetted
@@ -411,8 +436,23 @@ private:
         //  of the sediment above (column by column)
         void compactUnderOwnWeight();
 
-        //- Dilatancy: alpha_0 from the initial alpha^s
+        //- Dilatancy: alpha_0 from the initial alpha^s (and p_e = 0 with
+        //  porePressure consolidation)
         void initialisePacking();
+
+        //- porePressure consolidation: the drainage term of D p_e/Dt,
+        //  div(c_v grad p_e) at fluid particle a (a neighbour pass)
+        scalar poreExcessDrainage(const label a) const;
+
+        //- The normal stress the friction law of particle a acts on: P^s,
+        //  or the effective P^s - p_e >= 0 with porePressure consolidation
+        scalar frictionPressure(const label a) const
+        {
+            return
+                poreExcess_.size()
+              ? max(Ps_[a] - poreExcess_[a], scalar(0))
+              : Ps_[a];
+        }
 
         //- The poreWater entry is unsaturated (FatalIOError for a word
         //  other than saturated or unsaturated)
@@ -644,6 +684,21 @@ public:
 
         //- The structural packing alpha_0 (empty without a dilatancy)
         const scalarField& packing() const noexcept { return packing_; }
+
+        //- The excess pore pressure p_e of porePressure consolidation
+        //  (empty otherwise)
+        const scalarField& poreExcess() const noexcept { return poreExcess_; }
+
+        //- Write access to p_e: an initial excess pore pressure (tests;
+        //  a layer loaded faster than it drains)
+        scalarField& poreExcessRef() noexcept { return poreExcess_; }
+
+        //- The consolidation coefficient c_v of the last closure
+        //  evaluation (porePressure consolidation; empty otherwise)
+        const scalarField& consolidationCoeff() const noexcept
+        {
+            return consolidationCoeff_;
+        }
 
         //- The sediment acceleration of the last rate evaluation without
         //  the drag and the sediment shear (which advanceVelocities takes

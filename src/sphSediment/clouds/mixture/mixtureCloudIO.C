@@ -74,6 +74,24 @@ void Foam::SPH::mixtureCloud::readSedimentState()
         }
         readStateField(sediment_->fieldName("packing"), packing_);
         dpackingdt_.setSize(n, 0);
+        if (stress_->dilatancy().consolidation())
+        {
+            const word name(sediment_->fieldName("porePressureExcess"));
+            if (!isFile(stateDir()/name))
+            {
+                FatalErrorInFunction
+                    << "dilatancy porePressure consolidation needs the"
+                    << " excess pore pressure of the restart state, but "
+                    << stateDir()/name << " is missing (a state written"
+                    << " with porePressure contact)" << nl
+                    << "    restart from a state of a run with porePressure"
+                    << " consolidation, or start from the initial time" << nl
+                    << exit(FatalError);
+            }
+            readStateField(name, poreExcess_);
+            dporeExcessdt_.setSize(n, 0);
+            consolidationCoeff_.setSize(n, 0);
+        }
     }
 
     if (poreWaterUnsaturated())
@@ -161,6 +179,14 @@ const char* Foam::SPH::mixtureCloud::particleFault(const label i) const
     {
         return nonFinitePacking;
     }
+    if
+    (
+        poreExcess_.size()
+     && !(std::isfinite(poreExcess_[i]) && std::isfinite(dporeExcessdt_[i]))
+    )
+    {
+        return nonFinitePacking;
+    }
     if (a < 0 || a > sediment_->alphaMax()) return alphaRange;
     if (!isFinite(Us_[i])) return nonFiniteUs;
     if
@@ -189,6 +215,10 @@ void Foam::SPH::mixtureCloud::restoreOldState()
     if (packing_.size())
     {
         packing_ = packing0_;
+    }
+    if (poreExcess_.size())
+    {
+        poreExcess_ = poreExcess0_;
     }
     if (wetting_.size())
     {
@@ -248,6 +278,13 @@ void Foam::SPH::mixtureCloud::writeStateFields
     if (packing_.size())
     {
         writeStateField(dir, sediment_->fieldName("packing"), packing_);
+    }
+    if (poreExcess_.size())
+    {
+        writeStateField
+        (
+            dir, sediment_->fieldName("porePressureExcess"), poreExcess_
+        );
     }
     if (wetting_.size())
     {

@@ -25,6 +25,8 @@ void Foam::SPH::mixtureCloud::particleFields(particleFieldRefs& f)
             &alphaS_, &V0_, &sedVol_, &waterMass_, &dalphaSdt_, &dsedVoldt_,
             &alphaS0_, &sedVol0_, &partialDensity_, &V_, &Ps_, &muS_,
             &beta_, &shearRate_, &packing_, &dpackingdt_, &packing0_,
+            &poreExcess_, &dporeExcessdt_, &poreExcess0_,
+            &consolidationCoeff_,
             &wetting_, &dwettingdt_, &wetting0_, &wetLength_, &wetLengthNext_
         }
     )

@@ -42,6 +42,15 @@ void Foam::SPH::mixtureCloud::correctShiftedFields
                 min(max(packing_[i] + dpacking[i], scalar(0)), alphaMax);
         }
     }
+    if (poreExcess_.size())
+    {
+        // porePressure consolidation: p_e is a field of the place too
+        const scalarField dpe(shiftIncrements(poreExcess_, dr, V, nOwned));
+        for (label i = 0; i < nOwned; ++i)
+        {
+            poreExcess_[i] += dpe[i];
+        }
+    }
 
     const bool conservative = conservation_ == conservationType::conservative;
 

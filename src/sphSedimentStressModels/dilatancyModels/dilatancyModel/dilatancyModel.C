@@ -15,6 +15,13 @@ namespace SPH
 }
 }
 
+const Foam::Enum<Foam::SPH::dilatancyModel::porePressureType>
+Foam::SPH::dilatancyModel::porePressureNames
+({
+    {porePressureType::contact, "contact"},
+    {porePressureType::consolidation, "consolidation"},
+});
+
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -25,7 +32,15 @@ Foam::SPH::dilatancyModel::dilatancyModel
 )
 :
     dict_(dict),
-    number_(number)
+    number_(number),
+    consolidation_
+    (
+        porePressureNames.getOrDefault
+        (
+            "porePressure", dict, porePressureType::contact
+        )
+     == porePressureType::consolidation
+    )
 {}
 
 
@@ -63,7 +78,17 @@ Foam::autoPtr<Foam::SPH::dilatancyModel> Foam::SPH::dilatancyModel::New
     );
     if (model->active())
     {
-        Info<< "    dilatancy " << modelType << nl;
+        Info<< "    dilatancy " << modelType << ", porePressure "
+            << (model->consolidation() ? "consolidation" : "contact") << nl;
+    }
+    else if (model->consolidation())
+    {
+        FatalIOErrorInFunction(dict)
+            << "porePressure consolidation in " << dict.name()
+            << " needs a dilatancy model, but dilatancy is none" << nl
+            << "    valid: dilatancy { type PailhaPouliquen; porePressure"
+            << " consolidation; }, or porePressure contact" << nl
+            << exit(FatalIOError);
     }
     return model;
 }

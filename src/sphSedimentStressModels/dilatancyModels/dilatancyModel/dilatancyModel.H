@@ -36,6 +36,37 @@ Description
     PailhaPouliquen.H for the law, and mixtureCloud for how alpha_0 is
     carried.
 
+    Pore pressure of the volume change (porePressure, opt-in): with
+    porePressure contact (the default) the plastic volume change loads the
+    contact network as above.  With porePressure consolidation the plastic
+    volume change is a source of an excess pore pressure p_e carried by
+    each particle instead, drained by Darcy flow through the drag (the
+    consolidation equation of Terzaghi and Biot, with the dilatancy source
+    of Iverson 2000 / 2005 and Pailha & Pouliquen 2009):
+        D p_e/Dt = -M |D| tan(psi) + div(c_v grad p_e),
+        M = alpha^s P_c'(e)              (the skeleton's constrained modulus,
+                                          e the elastic packing),
+        c_v = M k/eta = M (1 - alpha^s)^2/beta(alpha^s, 0)
+                                         (k/eta of Darcy's law from the drag
+                                          coefficient beta at zero slip),
+    p_e = 0 where the grains do not touch (clear water: a drained face),
+    no flux through walls, and the effective-stress principle (Terzaghi):
+    the friction law (mu P^s and the number J) acts on the effective
+    normal stress P^s - p_e >= 0, while the total stress of the momentum
+    equations, p + P^s, is that of the drained skeleton: alpha_0 keeps its
+    initial value and P^s = P_c(alpha^s - alpha_0 + alphaMinFriction)
+    follows the packing of the grains, without the elastic jump of the
+    contact form.  A dilating skeleton sheared where its water cannot
+    follow gains strength by its suction, but its face, drained within
+    dp^2/c_v, carries the same total stress as the water beside it; a
+    contracting one loses its friction until its excess pore pressure has
+    drained (the consolidation time h^2/c_v).  p_e is bounded above by P^s
+    (a liquefied skeleton carries nothing).  Simplifications: the water
+    drawn in or driven out by p_e is not moved in the mixture (the
+    drainage's volume change, ~|tan(psi)| times the shear strain, is left
+    out of alpha^s); p_e does not act on the momentum (the total stress
+    does not change, only its split); no cavitation bound on the suction.
+
     The family is runtime-selected from the "dilatancy" entry of the sph
     dictionary; none (the default) is not active: nothing is allocated or
     evaluated.  A dilatancy model needs a friction coefficient of I or I_v
@@ -50,6 +81,7 @@ Usage
         type        PailhaPouliquen;    // or none (the default)
         K           4.09;
         alphaC      0.585;
+        porePressure contact;           // or consolidation (see above)
     }
     \endverbatim
 
@@ -62,6 +94,7 @@ SourceFiles
 #define SPH_dilatancyModel_H
 
 #include "dictionary.H"
+#include "Enum.H"
 #include "runTimeSelectionTables.H"
 #include "autoPtr.H"
 #include "phase.H"
@@ -78,6 +111,11 @@ public:
     //- The dimensionless number of the friction law that sets alpha_eq
     enum class numberType { none, inertial, viscous };
 
+    //- What the plastic volume change loads: the contact network or the
+    //  pore water (Description)
+    enum class porePressureType { contact, consolidation };
+    static const Enum<porePressureType> porePressureNames;
+
 
 protected:
 
@@ -88,6 +126,10 @@ protected:
 
         //- I (muI) or I_v (muIv)
         const numberType number_;
+
+        //- porePressure consolidation: the volume change is a pore
+        //  pressure source (Description)
+        const bool consolidation_;
 
 
 public:
@@ -156,6 +198,41 @@ public:
         numberType number() const noexcept
         {
             return number_;
+        }
+
+        //- porePressure consolidation (Description)
+        bool consolidation() const noexcept
+        {
+            return consolidation_;
+        }
+
+        //- The undrained rate of the excess pore pressure, -M |D|
+        //  tan(psi) = P_c'(e) D alpha_0/Dt [Pa/s], from the modulus
+        //  dP_c/dalpha^s at the elastic packing and the packing rate of
+        //  the flow rule (packingRate): the negative of the contact
+        //  pressure's rate of the contact form at a fixed alpha^s
+        static scalar undrainedPoreRate
+        (
+            const scalar modulus,
+            const scalar packingRate
+        )
+        {
+            return modulus*packingRate;
+        }
+
+        //- The consolidation coefficient c_v = M k/eta [m2/s] of a skeleton
+        //  at alphaS with compaction modulus dP_c/dalpha^s and the drag
+        //  coefficient beta0 = beta(alpha^s, 0) [kg/m3/s]:
+        //  alpha^s modulus (1 - alpha^s)^2/beta0
+        static scalar consolidationCoefficient
+        (
+            const scalar alphaS,
+            const scalar modulus,
+            const scalar beta0
+        )
+        {
+            return
+                beta0 > VSMALL ? alphaS*modulus*sqr(1 - alphaS)/beta0 : 0;
         }
 
         //- The packing of steady shear at dimensionless number J >= 0
