@@ -104,6 +104,9 @@ Usage
         alphaC      0.585;      // (alphaMinFriction, alphaMax)
         b           0.31;       // > 0 (default 0.31 with muI, 1 with muIv)
         maxTanPsi   0.5;        // > 0
+        porePressure contact;   // or consolidation: the volume change as
+                                // an excess pore pressure drained by
+                                // Darcy flow (dilatancyModel.H)
     }
     \endverbatim
     The initial alpha.<sediment> is the packing of the grains: alpha_0 is
