@@ -348,29 +348,28 @@ TEST_CASE("dilatancy porePressure consolidation: a suction in a bed drains throu
     // excess pressure decays as sum_m 2/M^2 exp(-M^2 c_v t/h^2),
     // M = (2m + 1) pi/2, i.e. at exp(-pi^2 c_v t/(4 h^2)) once
     // c_v t/h^2 > 0.2 (the next mode 9 times faster).  The packed bed
-    // (test/cases/sedimentBed, dp 4 mm, 10 rows) without gravity (a
-    // uniform skeleton: one c_v), coarse sand (d 3 mm: c_v ~ 1e-2 m2/s)
-    // and K 1e-9 (no dilatancy source: the drainage alone); clear water
-    // above is the drained face.
+    // (test/cases/sedimentBed, dp 4 mm, 10 rows) on a compaction law
+    // continued linearly (maxStressWaveSpeed 3 m/s above the top row's
+    // load: one modulus, c_v uniform within the spread printed), coarse
+    // sand (d 3 mm: c_v ~ 0.3 m2/s) and K 1e-9 (no dilatancy source: the
+    // drainage alone); clear water above is the drained face.
     struct result
     {
         List<scalar> t, meanPe;
-        scalar cv, yTop, sumPs;
+        scalar cv, cvMin, cvMax, yTop, sumPs;
         label nBed;
     };
     auto runBed = [](const word& name, const scalar p0, const scalar endTime)
     {
         SPHtest::testCase tc("test/cases/sedimentBed", name);
-        {
-            OFstream os(tc.dir()/"constant"/"g");
-            os  << "FoamFile { version 2.0; format ascii;"
-                << " class uniformDimensionedVectorField; object g; }" << nl
-                << "dimensions [0 1 -2 0 0 0 0];" << nl
-                << "value (0 0 0);" << nl;
-        }
-        tc.sphProperties().subDict("equationOfState").set("c0", 10.0);
-        tc.sphProperties().set("sedimentInitialisation", word("given"));
         tc.sphProperties().subDict("sediment").set("d", 3e-3);
+        tc.sphProperties().subDict("sediment").set("alphaMax", 0.64);
+        dictionary& stress = tc.sphProperties().subDict("sedimentStress");
+        stress.set("alphaMinFriction", 0.5);
+        stress.set("Fr", 1000.0);
+        stress.set("eta", 2.0);
+        stress.set("p", 5.0);
+        stress.set("maxStressWaveSpeed", 3.0);
         dictionary d;
         d.add("type", word("PailhaPouliquen"));
         d.add("K", 1e-9);
@@ -404,7 +403,7 @@ TEST_CASE("dilatancy porePressure consolidation: a suction in a bed drains throu
             }
         }
         DynamicList<scalar> t, pe;
-        scalar sumCv = 0;
+        scalar sumCv = 0, cvMin = GREAT, cvMax = 0;
         label nCv = 0;
         tc.run(cloudPtr.ref(), endTime, [&](const SPH::sphCloud&)
         {
@@ -415,7 +414,10 @@ TEST_CASE("dilatancy porePressure consolidation: a suction in a bed drains throu
                 if (cloud.alphaS()[i] >= 0.5)
                 {
                     sum += cloud.poreExcess()[i];
-                    sumCv += cloud.consolidationCoeff()[i];
+                    const scalar cv = cloud.consolidationCoeff()[i];
+                    sumCv += cv;
+                    cvMin = min(cvMin, cv);
+                    cvMax = max(cvMax, cv);
                     ++nCv;
                     ++n;
                 }
@@ -426,6 +428,8 @@ TEST_CASE("dilatancy porePressure consolidation: a suction in a bed drains throu
         r.t = t;
         r.meanPe = pe;
         r.cv = nCv ? sumCv/nCv : 0;
+        r.cvMin = cvMin;
+        r.cvMax = cvMax;
         r.sumPs = 0;
         for (label i = 0; i < cloud.nFluid(); ++i)
         {
@@ -441,8 +445,9 @@ TEST_CASE("dilatancy porePressure consolidation: a suction in a bed drains throu
     const scalar dp = 0.004;
     const scalar hFace = probe.yTop + 0.5*dp, hClear = probe.yTop + dp;
     const scalar endTime = sqr(hClear)/probe.cv;
-    INFO("c_v " << probe.cv << " m2/s, h " << hFace << " - " << hClear
-        << " m, end " << endTime << " s");
+    INFO("c_v " << probe.cv << " (" << probe.cvMin << " - " << probe.cvMax
+        << ") m2/s, h " << hFace << " - " << hClear << " m, end " << endTime
+        << " s");
     REQUIRE(probe.cv > 1e-3);
     REQUIRE(endTime < 0.5);
     const result r = runBed("consolidation", p0, endTime);
@@ -456,24 +461,27 @@ TEST_CASE("dilatancy porePressure consolidation: a suction in a bed drains throu
     // the decay rate between T_v = 0.3 and 0.8 (h = hClear)
     const scalar t1 = 0.3*sqr(hClear)/r.cv, t2 = 0.8*sqr(hClear)/r.cv;
     const scalar m1 = at(t1), m2 = at(t2);
-    const scalar rate = log(m1/m2)/(t2 - t1);
-    const scalar ratePi = sqr(constant::mathematical::pi)*r.cv/4;
+    const scalar rate = std::log(m1/m2)/(t2 - t1);
+    const scalar ratePi = sqr(constant::mathematical::pi)/4;
     WARN
     (
-        "consolidation: c_v " << r.cv << " m2/s, mean p_e " << at(0)
+        "consolidation: c_v " << r.cv << " (" << r.cvMin << " - " << r.cvMax
+     << ") m2/s, mean p_e " << at(0)
      << " -> " << m1 << " (t " << t1 << " s) -> " << m2 << " (t " << t2
      << " s); decay rate " << rate << " 1/s against Terzaghi's "
-     << ratePi/sqr(hClear) << " (h " << hClear << ") - "
-     << ratePi/sqr(hFace) << " (h " << hFace << ")"
+     << ratePi*r.cv/sqr(hClear) << " (h " << hClear << ") - "
+     << ratePi*r.cv/sqr(hFace) << " (h " << hFace << ") at the mean c_v"
     );
     // suction kept negative, decaying
     CHECK(m1 < 0);
     CHECK(m2 < 0);
     CHECK(m1 < m2);
-    // Terzaghi's first mode, the drained boundary between the bed's face
-    // and the first clear row, 10 % for the SPH Laplacian's truncation
-    CHECK(rate > ratePi/sqr(hClear)/1.1);
-    CHECK(rate < ratePi/sqr(hFace)*1.1);
+    // Terzaghi's first mode, c_v within the bed's range, the drained
+    // boundary between the bed's face and the first clear row, 10 % for
+    // the SPH Laplacian's truncation
+    REQUIRE(r.cvMax < 1.5*r.cvMin);
+    CHECK(rate > ratePi*r.cvMin/sqr(hClear)/1.1);
+    CHECK(rate < ratePi*r.cvMax/sqr(hFace)*1.1);
 
     // The total stress (the momentum's p + P^s) does not see p_e: the
     // same bed without the suction, summed over the particles

@@ -33,15 +33,29 @@ Foam::SPH::dilatancyModel::dilatancyModel
 :
     dict_(dict),
     number_(number),
-    consolidation_
-    (
-        porePressureNames.getOrDefault
-        (
-            "porePressure", dict, porePressureType::contact
-        )
-     == porePressureType::consolidation
-    )
+    consolidation_(readPorePressure(dict) == porePressureType::consolidation)
 {}
+
+
+Foam::SPH::dilatancyModel::porePressureType
+Foam::SPH::dilatancyModel::readPorePressure(const dictionary& dict)
+{
+    const word name
+    (
+        dict.getOrDefault<word>
+        (
+            "porePressure", porePressureNames[porePressureType::contact]
+        )
+    );
+    if (!porePressureNames.found(name))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Unknown porePressure " << name << " in " << dict.name() << nl
+            << "    valid: " << porePressureNames.sortedToc() << nl
+            << exit(FatalIOError);
+    }
+    return porePressureNames[name];
+}
 
 
 // * * * * * * * * * * * * * * * * Selectors * * * * * * * * * * * * * * * * //

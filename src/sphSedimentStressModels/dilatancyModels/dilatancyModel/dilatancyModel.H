@@ -132,6 +132,13 @@ protected:
         const bool consolidation_;
 
 
+    // Protected Member Functions
+
+        //- The porePressure entry (contact when absent; FatalIOError
+        //  naming the keyword, the word and the valid ones otherwise)
+        static porePressureType readPorePressure(const dictionary& dict);
+
+
 public:
 
     //- Runtime type information
