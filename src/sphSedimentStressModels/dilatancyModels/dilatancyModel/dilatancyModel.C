@@ -15,6 +15,13 @@ namespace SPH
 }
 }
 
+const Foam::Enum<Foam::SPH::dilatancyModel::porePressureType>
+Foam::SPH::dilatancyModel::porePressureNames
+({
+    {porePressureType::contact, "contact"},
+    {porePressureType::consolidation, "consolidation"},
+});
+
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -25,8 +32,30 @@ Foam::SPH::dilatancyModel::dilatancyModel
 )
 :
     dict_(dict),
-    number_(number)
+    number_(number),
+    consolidation_(readPorePressure(dict) == porePressureType::consolidation)
 {}
+
+
+Foam::SPH::dilatancyModel::porePressureType
+Foam::SPH::dilatancyModel::readPorePressure(const dictionary& dict)
+{
+    const word name
+    (
+        dict.getOrDefault<word>
+        (
+            "porePressure", porePressureNames[porePressureType::contact]
+        )
+    );
+    if (!porePressureNames.found(name))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Unknown porePressure " << name << " in " << dict.name() << nl
+            << "    valid: " << porePressureNames.sortedToc() << nl
+            << exit(FatalIOError);
+    }
+    return porePressureNames[name];
+}
 
 
 // * * * * * * * * * * * * * * * * Selectors * * * * * * * * * * * * * * * * //
@@ -63,7 +92,17 @@ Foam::autoPtr<Foam::SPH::dilatancyModel> Foam::SPH::dilatancyModel::New
     );
     if (model->active())
     {
-        Info<< "    dilatancy " << modelType << nl;
+        Info<< "    dilatancy " << modelType << ", porePressure "
+            << (model->consolidation() ? "consolidation" : "contact") << nl;
+    }
+    else if (model->consolidation())
+    {
+        FatalIOErrorInFunction(dict)
+            << "porePressure consolidation in " << dict.name()
+            << " needs a dilatancy model, but dilatancy is none" << nl
+            << "    valid: dilatancy { type PailhaPouliquen; porePressure"
+            << " consolidation; }, or porePressure contact" << nl
+            << exit(FatalIOError);
     }
     return model;
 }
