@@ -141,6 +141,22 @@ Description
     continuity and drag give it.  Without a dilatancy none of this is
     allocated or evaluated.
 
+    Dilatancy with porePressure consolidation (dilatancyModel.H): alpha_0
+    keeps its initial value (P^s follows the grains' packing) and each
+    fluid particle carries instead the excess pore pressure p_e of the
+    plastic volume change (output porePressureExcess.<sediment>, restart
+    state),
+        D p_e/Dt = P_c'(e) D alpha_0/Dt|flow rule
+                 + sum_b V_b (c_a + c_b)(p_e,a - p_e,b) F r^2/(r^2 + 0.01 h^2)
+    (the SPH Laplacian of the dispersion term, over the contact
+    neighbours b; a neighbour without contact network, alpha^s <
+    alphaMinFriction, is drained water, p_e,b = 0 with c_b = c_a; walls
+    carry no flux), c_v = consolidationCoefficient of the particle's
+    alpha^s, modulus and zero-slip drag; p_e = 0 where alpha^s <
+    alphaMinFriction, bounded above by P^s; the friction law acts on
+    P^s - p_e >= 0.  Explicit: dt <= 0.125 h^2/max c_v (the dispersion's
+    bound).  Without it nothing of p_e is allocated or evaluated.
+
     Acoustic step limit (soundSpeed): dt <= CFL h/(c + |u|max), c the
     fastest linear wave of the mixture's equations as the cloud integrates
     them (drag-free, about a uniform state at rest, a = alpha/(1 - alpha),
@@ -193,6 +209,27 @@ Description
     extrapolations are unchanged; the lithostatic start counts only the
     sediment's layers and each particle's rank uses its own state's law;
     a wetted particle's water keeps its density.
+    Suction stress (suctionStress sigma_s [Pa], >= 0, default 0: off, not
+    evaluated; only with poreWater unsaturated): the apparent cohesion of
+    a moist sand.  Lu and Likos (2006, J. Geotech. Geoenviron. Eng. 132(2)
+    131-142) write the effective stress of an unsaturated soil as
+    sigma' = (sigma - u_a) - sigma_s, the suction stress sigma_s <= 0 the
+    capillary bond of the menisci (Lu, Godt and Wu 2010, Water Resour.
+    Res. 46 W05515: in closed form from the water retention curve); for a
+    sand of diameter d in the pendular state Rumpf's (1962) tensile
+    strength ((1 - n)/n) pi gamma_lv/d estimates its magnitude (920 Pa at
+    d 0.3 mm, n 0.45).  Its shear strength is then Coulomb's with the
+    apparent cohesion c = |sigma_s| tan(phi).  Here an
+    unsaturated particle (omega < 1) in contact takes its friction at the
+    effective confinement P^s + sigma_s,
+        mu^s = viscosity(alpha^s, P^s + sigma_s, |D|),
+    so that its yield stress is mu(I) (P^s + sigma_s); once wetted
+    (omega = 1) the menisci are gone and so is sigma_s.  Simplifications:
+    sigma_s is one value for every unsaturated particle (no retention
+    curve, no dependence on the held water's state, which is the whole
+    pore water in this model); it enters the friction only, not the
+    contact-pressure gradient (a uniform internal stress, balanced by the
+    pore water's tension, pushes nothing); no tensile strength is added.
 
     A scene without a sediment phase (phases (water);) allocates none of
     the sediment fields and runs exactly the single-phase engine.
@@ -232,6 +269,9 @@ Usage
     poreWater       saturated;          // or unsaturated: the particles
                                         // of unsaturated.<sediment> = 1
                                         // start with air in their pores
+    suctionStress   0;                  // [Pa] >= 0, poreWater unsaturated
+                                        // only: the unsaturated grains'
+                                        // friction at P^s + suctionStress
     turbulence      laminar;            // or { type Smagorinsky; Cs 0.12; }
     turbulentDispersion none;           // or { type SchmidtNumber; sigmaC 0.5; }
     \endverbatim
@@ -326,6 +366,10 @@ private:
         //- Lower bound of alpha^s in divisions
         scalar residualAlpha_;
 
+        //- poreWater unsaturated: the suction stress sigma_s [Pa] of the
+        //  unsaturated particles' friction (0: none, the default)
+        scalar suctionStress_;
+
 
         // Sediment fields (allocated only with a sediment phase)
 
@@ -349,6 +393,15 @@ private:
             scalarField packing_;
             scalarField dpackingdt_;
             scalarField packing0_;
+
+            // Dilatancy with porePressure consolidation only: the excess
+            // pore pressure p_e, its rate, start value and the particle's
+            // consolidation coefficient c_v
+            scalarField poreExcess_;
+            scalarField dporeExcessdt_;
+            scalarField poreExcess0_;
+            scalarField consolidationCoeff_;
+            scalar maxConsolidationCoeff_ = 0;
 
             // poreWater unsaturated only: the wetting progress omega (1:
             // saturated), its rate and start value, the wetted length L
@@ -413,12 +466,31 @@ private:
         //  of the sediment above (column by column)
         void compactUnderOwnWeight();
 
-        //- Dilatancy: alpha_0 from the initial alpha^s
+        //- Dilatancy: alpha_0 from the initial alpha^s (and p_e = 0 with
+        //  porePressure consolidation)
         void initialisePacking();
+
+        //- porePressure consolidation: the drainage term of D p_e/Dt,
+        //  div(c_v grad p_e) at fluid particle a (a neighbour pass)
+        scalar poreExcessDrainage(const label a) const;
+
+        //- The normal stress the friction law of particle a acts on: P^s,
+        //  or the effective P^s - p_e >= 0 with porePressure consolidation
+        scalar frictionPressure(const label a) const
+        {
+            return
+                poreExcess_.size()
+              ? max(Ps_[a] - poreExcess_[a], scalar(0))
+              : Ps_[a];
+        }
 
         //- The poreWater entry is unsaturated (FatalIOError for a word
         //  other than saturated or unsaturated)
         bool poreWaterUnsaturated() const;
+
+        //- Read suctionStress (poreWater unsaturated only; FatalIOError
+        //  if named otherwise, negative, or without a stress model)
+        void readSuctionStress();
 
         //- poreWater unsaturated: the flag field unsaturated.<sediment>,
         //  the unsaturated particles' water at rho0 and p = 0
@@ -649,6 +721,21 @@ public:
         //- The structural packing alpha_0 (empty without a dilatancy)
         const scalarField& packing() const noexcept { return packing_; }
 
+        //- The excess pore pressure p_e of porePressure consolidation
+        //  (empty otherwise)
+        const scalarField& poreExcess() const noexcept { return poreExcess_; }
+
+        //- Write access to p_e: an initial excess pore pressure (tests;
+        //  a layer loaded faster than it drains)
+        scalarField& poreExcessRef() noexcept { return poreExcess_; }
+
+        //- The consolidation coefficient c_v of the last closure
+        //  evaluation (porePressure consolidation; empty otherwise)
+        const scalarField& consolidationCoeff() const noexcept
+        {
+            return consolidationCoeff_;
+        }
+
         //- The sediment acceleration of the last rate evaluation without
         //  the drag and the sediment shear (which advanceVelocities takes
         //  implicitly): water pressure, contact pressure, g, advection
@@ -678,6 +765,9 @@ public:
         //- The wetting progress omega (1 saturated; empty with poreWater
         //  saturated)
         const scalarField& wetting() const noexcept { return wetting_; }
+
+        //- The suction stress sigma_s [Pa] (0 unless suctionStress named)
+        scalar suctionStress() const noexcept { return suctionStress_; }
 
         //- The wetted length L (poreWater unsaturated; empty otherwise)
         const scalarField& wetLength() const noexcept { return wetLength_; }
