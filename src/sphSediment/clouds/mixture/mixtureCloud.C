@@ -725,16 +725,20 @@ void Foam::SPH::mixtureCloud::updateClosures()
         }
     }
 
-    // Planar in x-y (planarXY_): every particle at the first one's z and
-    // every fluid u^s without z component, exactly (counted off-plane
-    // otherwise, NaN included)
+    // Planar in x-y (planarXY_): every particle at the first one's z,
+    // every fluid u^f and u^s and every wall's uWall without z component,
+    // exactly (counted off-plane otherwise, NaN included); gravity without
+    // z component (below)
     const scalar zPlane = n ? x_[0].z() : 0;
     label nOffPlane = 0;
 
     #pragma omp for schedule(dynamic, sphChunk)
     for (label a = 0; a < nFluid_; ++a)
     {
-        if (!(x_[a].z() == zPlane && Us_[a].z() == 0)) ++nOffPlane;
+        if (!(x_[a].z() == zPlane && u_[a].z() == 0 && Us_[a].z() == 0))
+        {
+            ++nOffPlane;
+        }
         V_[a] = volume(a);
         const scalar alpha = alphaS_[a];
         const scalar packing = stress_->active() ? contactPacking(a) : 0;
@@ -772,7 +776,7 @@ void Foam::SPH::mixtureCloud::updateClosures()
     #pragma omp for schedule(dynamic, sphChunk) nowait
     for (label w = nFluid_; w < n; ++w)
     {
-        if (!(x_[w].z() == zPlane)) ++nOffPlane;
+        if (!(x_[w].z() == zPlane && uWall_[w].z() == 0)) ++nOffPlane;
         V_[w] = m_[w]/rho_[w];
 
         scalar sumW = 0, sumAlphaW = 0, sumPsW = 0;
@@ -816,7 +820,7 @@ void Foam::SPH::mixtureCloud::updateClosures()
     // The 2D case in the x-y plane as its particles stand (the walls' u^s,
     // weighted means of the fluid's, have no z component either)
     const bool planar =
-        nDim_ == 2 && mesh_.solutionD().z() < 0
+        nDim_ == 2 && mesh_.solutionD().z() < 0 && g_.z() == 0
      && countReduction_.reduce(nOffPlane, plusOp<label>()) == 0;
     #pragma omp master
     planarXY_ = planar;
@@ -1123,7 +1127,9 @@ void Foam::SPH::mixtureCloud::mixtureRates
     {
         if (stress)
         {
-            mixtureRatesWith<true, true, false, false, false>(a);
+            // The skeleton's particles
+            if (planarXY_) mixtureRatesWith<true, true, false, true, false>(a);
+            else mixtureRatesWith<true, true, false, false, false>(a);
         }
         else if (alphaS_[a] == 0)
         {
@@ -1135,7 +1141,8 @@ void Foam::SPH::mixtureCloud::mixtureRates
         {
             // Diluted sediment beside the skeleton (dilutedContact
             // reaction): the contact pairs' reaction on its grains
-            mixtureRatesWith<true, false, false, false, true>(a);
+            if (planarXY_) mixtureRatesWith<true, false, false, true, true>(a);
+            else mixtureRatesWith<true, false, false, false, true>(a);
         }
         else
         {
@@ -1204,6 +1211,8 @@ void Foam::SPH::mixtureCloud::mixtureRatesWith(const label a)
         headScale = magG > VSMALL ? 1/(eos_->rho0()*magG) : 0;
         up = magG > VSMALL ? -g_/magG : vector::zero;
     }
+
+    const std::integral_constant<bool, Planar> xy{};
 
     const scalar alphaA = alphaS_[a];
     const vector& usA = Us_[a];
@@ -1313,6 +1322,8 @@ void Foam::SPH::mixtureCloud::mixtureRatesWith(const label a)
             sedFlux += Vb*2*pairSedimentFlux(a, b, -slipDotGradW, gradW);
         }
 
+        // (Planar: the contact and shear sums' z components, +0 plus
+        // terms +-0 in the full pass, left at +0)
         if (diluted && !bIsWall && alphaS_[b] >= alphaContactMin)
         {
             // The reaction of the contact force of skeleton neighbour b on
@@ -1320,7 +1331,10 @@ void Foam::SPH::mixtureCloud::mixtureRatesWith(const label a)
             // gradW that b's sum holds with the opposite sign; divided
             // by alphaMinFriction rho^s below (a's grains take the share
             // alpha^s_a/alphaMinFriction of it)
-            sedimentPressure -= (Vb*(Ps_[a] + Ps_[b]))*gradW;
+            planarPairs::subtractScaled
+            (
+                sedimentPressure, Vb*(Ps_[a] + Ps_[b]), gradW, xy
+            );
         }
 
         if (stress)
@@ -1329,7 +1343,10 @@ void Foam::SPH::mixtureCloud::mixtureRatesWith(const label a)
             // P^s_b) gradW: antisymmetric, divided by a's own alpha^s
             // below (at a free face the clear-water neighbours' P^s_b = 0
             // leave the outward push P^s_a gradW)
-            sedimentPressure -= (Vb*(Ps_[a] + Ps_[b]))*gradW;
+            planarPairs::subtractScaled
+            (
+                sedimentPressure, Vb*(Ps_[a] + Ps_[b]), gradW, xy
+            );
 
             const scalar muSum = muS_[a] + muS_[b];
             if (shearA && muS_[b] != 0 && muSum > VSMALL)
@@ -1339,12 +1356,18 @@ void Foam::SPH::mixtureCloud::mixtureRatesWith(const label a)
                 const scalar k =
                    -Vb*2*muAB*pair.r2*pair.F/(pair.r2 + eta2);
                 shearDiagonal += k;
-                shearPull += k*Us_[b];                 // walls: mirrored
+                // walls: mirrored
+                planarPairs::add
+                (
+                    shearPull, planarPairs::scaled(k, Us_[b], xy), xy
+                );
             }
         }
     };
 
-    const waterSums water = sumWaterTerms
+    // Planar: the water terms' planar pass (gradW, the pair's r_ab and
+    // u_ab over x and y, their z components +0)
+    const waterSums water = sumWaterTerms<Planar>
     (
         a,
         [this](const label b) { return V_[b]; },
@@ -1552,6 +1575,16 @@ void Foam::SPH::mixtureCloud::rateFields(rateFieldRefs& f)
         f.coefficients.append(&dwettingdt_);
         f.coefficientNames.append("wetLengthNext");
         f.coefficients.append(&wetLengthNext_);
+    }
+    if (packing_.size())
+    {
+        // dilatancy: the structural packing's rate as the last evaluation
+        // left it (a coefficient, as the wetting rate: leapfrog's predictor
+        // integrates alpha_0 with it, Verlet with the current one; not
+        // combined, so the uninterrupted runs are unchanged), written with
+        // the state for a restart to continue
+        f.coefficientNames.append("dpackingdt");
+        f.coefficients.append(&dpackingdt_);
     }
 }
 
