@@ -37,21 +37,15 @@ Description
     used before cancelled it: doc/model.md §8.7; test/mixture "[face]").
 
     Diluted sediment beside the skeleton (dilutedContact none | reaction;
-    default none, then nothing is evaluated and the cloud runs bitwise as
-    without it).  With none a diluted particle a (0 < alpha^s_a <
-    alphaMinFriction) beside the skeleton gets no contact push.  With
-    reaction it sums the reactions of its skeleton neighbours' pair forces,
-    divided by alphaMinFriction rho^s (not alpha^s_a rho^s: continuous at
-    the onset and bounded; the diluted grains take the share
-    alpha^s_a/alphaMinFriction of the reaction):
+    default none: nothing evaluated).  With reaction a diluted particle a
+    (0 < alpha^s_a < alphaMinFriction) takes the reactions of its skeleton
+    neighbours' pair forces,
         du^s_a/dt += -1/(alphaMinFriction rho^s)
                       sum_{b: alpha^s_b >= alphaMinFriction} V_b (P^s_a +
-                      P^s_b) grad_a W_ab,
-    the SPH analogue of twoPhaseEulerFoam's face flux interpolate(rAU1
-    pPrime) snGrad(alpha1) |S_f|, which moves the dilute cell's sediment
-    too.  The skeleton's own terms are unchanged.  Simplifications: no
-    reaction on clear water or from walls, none between diluted particles,
-    no shear term, explicit (the derivation: doc/model.md §8.7).
+                      P^s_b) grad_a W_ab
+    (the analogue of twoPhaseEulerFoam's pPrime snGrad(alpha1) face flux;
+    no reaction on clear water, from walls or between diluted particles,
+    no shear term, explicit: doc/model.md §8.7).
 
     Regularisations (doc/model.md §9), all stated here:
     - the grain skeleton's strain rate (for mu^s) is taken over the
@@ -117,9 +111,8 @@ Description
       brought back to the reference density rho0 at the same masses,
           alpha_c = alpha^s/(alpha^s + (1 - alpha^s) rho^f/rho0),
       so that a pore-pressure change moves the total stress and not the
-      grains' contact stress (Terzaghi's effective stress; with the
-      compressedWater law the silted bed lost 9-19 % of its P^s where the
-      water pressure fell: doc/model.md §11.1, doc/notes/silted.md).
+      grains' contact stress (Terzaghi's effective stress; doc/model.md
+      §11.1).
     With sedimentInitialisation lithostatic the lithostatic packing is then
     the packing at the reference water density.  Simplification: the water
     density of the particle itself, not a smoothed one.
@@ -142,20 +135,13 @@ Description
     allocated or evaluated.
 
     Dilatancy with porePressure consolidation (dilatancyModel.H): alpha_0
-    keeps its initial value (P^s follows the grains' packing) and each
-    fluid particle carries instead the excess pore pressure p_e of the
-    plastic volume change (output porePressureExcess.<sediment>, restart
-    state),
-        D p_e/Dt = P_c'(e) D alpha_0/Dt|flow rule
-                 + sum_b V_b (c_a + c_b)(p_e,a - p_e,b) F r^2/(r^2 + 0.01 h^2)
-    (the SPH Laplacian of the dispersion term, over the contact
-    neighbours b; a neighbour without contact network, alpha^s <
-    alphaMinFriction, is drained water, p_e,b = 0 with c_b = c_a; walls
-    carry no flux), c_v = consolidationCoefficient of the particle's
-    alpha^s, modulus and zero-slip drag; p_e = 0 where alpha^s <
-    alphaMinFriction, bounded above by P^s; the friction law acts on
-    P^s - p_e >= 0.  Explicit: dt <= 0.125 h^2/max c_v (the dispersion's
-    bound).  Without it nothing of p_e is allocated or evaluated.
+    stays; each particle carries the excess pore pressure p_e of the
+    plastic volume change (output porePressureExcess.<sediment>),
+        D p_e/Dt = -M |D| tan(psi) + div(c_v grad p_e)
+    (SPH Laplacian over the contact neighbours; p_e = 0 where alpha^s <
+    alphaMinFriction, so a face beside clear water is drained; p_e <=
+    P^s); the friction acts on P^s - p_e >= 0; dt <= 0.125 h^2/max c_v.
+    Derivation, simplifications: doc/model.md §11.
 
     Acoustic step limit (soundSpeed): dt <= CFL h/(c + |u|max), c the
     fastest linear wave of the mixture's equations as the cloud integrates
@@ -209,27 +195,12 @@ Description
     extrapolations are unchanged; the lithostatic start counts only the
     sediment's layers and each particle's rank uses its own state's law;
     a wetted particle's water keeps its density.
-    Suction stress (suctionStress sigma_s [Pa], >= 0, default 0: off, not
-    evaluated; only with poreWater unsaturated): the apparent cohesion of
-    a moist sand.  Lu and Likos (2006, J. Geotech. Geoenviron. Eng. 132(2)
-    131-142) write the effective stress of an unsaturated soil as
-    sigma' = (sigma - u_a) - sigma_s, the suction stress sigma_s <= 0 the
-    capillary bond of the menisci (Lu, Godt and Wu 2010, Water Resour.
-    Res. 46 W05515: in closed form from the water retention curve); for a
-    sand of diameter d in the pendular state Rumpf's (1962) tensile
-    strength ((1 - n)/n) pi gamma_lv/d estimates its magnitude (920 Pa at
-    d 0.3 mm, n 0.45).  Its shear strength is then Coulomb's with the
-    apparent cohesion c = |sigma_s| tan(phi).  Here an
-    unsaturated particle (omega < 1) in contact takes its friction at the
-    effective confinement P^s + sigma_s,
-        mu^s = viscosity(alpha^s, P^s + sigma_s, |D|),
-    so that its yield stress is mu(I) (P^s + sigma_s); once wetted
-    (omega = 1) the menisci are gone and so is sigma_s.  Simplifications:
-    sigma_s is one value for every unsaturated particle (no retention
-    curve, no dependence on the held water's state, which is the whole
-    pore water in this model); it enters the friction only, not the
-    contact-pressure gradient (a uniform internal stress, balanced by the
-    pore water's tension, pushes nothing); no tensile strength is added.
+    Suction stress (suctionStress sigma_s [Pa], >= 0, default 0: off;
+    poreWater unsaturated only): the apparent cohesion of a moist sand
+    (Lu and Likos 2006): an unsaturated particle (omega < 1) in contact
+    takes its friction at P^s + sigma_s, mu^s = viscosity(alpha^s, P^s +
+    sigma_s, |D|); a wetted one has none.  One value for every unsaturated
+    particle, in the friction only (doc/model.md §8.13).
 
     A scene without a sediment phase (phases (water);) allocates none of
     the sediment fields and runs exactly the single-phase engine.
