@@ -13,6 +13,7 @@
 
 #include "sedimentStressTestCase.H"
 #include "PailhaPouliquen.H"
+#include "sphTestDictionaries.H"
 
 using namespace Foam;
 using namespace sedimentStressTest;
@@ -30,11 +31,7 @@ autoPtr<SPH::sedimentStressModel> withDilatancy
     const dictionary& coeffs = dictionary()
 )
 {
-    dictionary sphDict;
-    sphDict.name() = "constant/sphProperties";
-    dictionary sub(coeffs);
-    sub.add("type", stress);
-    sphDict.add("sedimentStress", sub);
+    dictionary sphDict(SPHtest::modelEntry("sedimentStress", stress, coeffs));
     if (dilatancy.found("type"))
     {
         sphDict.add("dilatancy", dilatancy);
