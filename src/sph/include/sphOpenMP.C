@@ -81,8 +81,9 @@ const int profileThreads = 64;
 const char* phaseNames[nPhases] =
 {
     "serial", "storeOld", "advanceFields", "advancePositions", "keepRates",
-    "pressure", "search", "walls", "volumes", "eddyViscosity", "rates",
-    "acceleration", "blendRates", "checkState", "endStep"
+    "pressure", "search", "walls", "volumes", "eddyViscosity", "closures",
+    "skeletonShear", "rates", "acceleration", "blendRates", "checkState",
+    "endStep"
 };
 
 //- One thread's clock and sums, a cache line apart from the next thread's

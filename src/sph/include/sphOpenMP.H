@@ -90,8 +90,9 @@ namespace threadProfile
     enum phase
     {
         serial, storeOld, advanceFields, advancePositions, keepRates,
-        pressure, search, walls, volumes, eddyViscosity, rates,
-        acceleration, blendRates, checkState, endStep, nPhases
+        pressure, search, walls, volumes, eddyViscosity, closures,
+        skeletonShear, rates, acceleration, blendRates, checkState,
+        endStep, nPhases
     };
 
     //- SPH_THREAD_PROFILE=1 in the environment

@@ -824,6 +824,7 @@ void Foam::SPH::mixtureCloud::updateClosures()
      && countReduction_.reduce(nOffPlane, plusOp<label>()) == 0;
     #pragma omp master
     planarXY_ = planar;
+    threadProfile::mark(threadProfile::closures);
 
     // Sediment effective viscosity from the sediment shear rate
     if (stress_->active())
@@ -921,6 +922,7 @@ void Foam::SPH::mixtureCloud::updateClosures()
         maxNuS_ = maxNu;
         maxDragRate_ = maxLambda;
     }
+    threadProfile::mark(threadProfile::skeletonShear);
 
     countEvaluations(termName("drag", drag_->type()), nFluid_);
     if (stress_->active())
@@ -1443,8 +1445,10 @@ void Foam::SPH::mixtureCloud::advanceVelocities
     const bool implicit = dragIntegration_ == dragIntegrationType::implicit;
     const bool unsatScene = wetting_.size();
 
-    #pragma omp parallel for schedule(dynamic, sphChunk) \
-        if (x_.size() >= ompMinParticles_)
+    #pragma omp parallel if (x_.size() >= ompMinParticles_)
+    {
+    threadProfile::enter();
+    #pragma omp for schedule(dynamic, sphChunk)
     for (label i = 0; i < nFluid_; ++i)
     {
         // Drag rates of u^f and u^s, and the shear rate of u^s
@@ -1490,6 +1494,8 @@ void Foam::SPH::mixtureCloud::advanceVelocities
         const scalar det = 1 + p + q + r + p*r;
         u_[i] = (Af*(1 + q + r) + As*p)/det;
         Us_[i] = (As*(1 + p) + Af*q)/det;
+    }
+    threadProfile::mark(threadProfile::advanceFields);
     }
 }
 
