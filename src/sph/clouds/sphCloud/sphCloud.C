@@ -650,49 +650,65 @@ void Foam::SPH::sphCloud::storeOldState()
     #pragma omp parallel if (n >= ompMinParticles_)
     {
         threadProfile::enter();
-        #pragma omp for schedule(static)
-        for (label i = 0; i < n; ++i)
-        {
-            x0_[i] = x_[i];
-            u0_[i] = u_[i];
-            rho0_[i] = rho_[i];
-        }
+        storeOldFields();
         threadProfile::mark(threadProfile::storeOld);
+    }
+}
+
+
+void Foam::SPH::sphCloud::storeOldFields()
+{
+    const label n = x_.size();
+    #pragma omp for schedule(static) nowait
+    for (label i = 0; i < n; ++i)
+    {
+        x0_[i] = x_[i];
+        u0_[i] = u_[i];
+        rho0_[i] = rho_[i];
     }
 }
 
 
 void Foam::SPH::sphCloud::advanceFields(const scalar dt, const bool fromOld)
 {
-    const vectorField& uStart = fromOld ? u0_ : u_;
-    const scalarField& rhoStart = fromOld ? rho0_ : rho_;
-    const bool walls = wallBoundary_->evolvesWallDensity();
-    const label n = rho_.size();
-
     // Element-wise updates shared out: the same on any thread count
-    #pragma omp parallel if (n >= ompMinParticles_)
+    #pragma omp parallel if (rho_.size() >= ompMinParticles_)
     {
         threadProfile::enter();
-        #pragma omp for schedule(static) nowait
-        for (label i = 0; i < nFluid_; ++i)
-        {
-            u_[i] = uStart[i] + dt*dudt_[i];
-            rho_[i] = rhoStart[i] + dt*drhodt_[i];
-        }
-        if (walls)
-        {
-            #pragma omp for schedule(static) nowait
-            for (label i = nFluid_; i < n; ++i)
-            {
-                rho_[i] = rhoStart[i] + dt*drhodt_[i];
-            }
-        }
+        advanceFieldsShared(dt, fromOld);
         threadProfile::mark(threadProfile::advanceFields);
     }
 
-    if (walls)
+    if (wallBoundary_->evolvesWallDensity())
     {
         wallBoundary_->boundWallDensity(*this);
+    }
+}
+
+
+void Foam::SPH::sphCloud::advanceFieldsShared
+(
+    const scalar dt,
+    const bool fromOld
+)
+{
+    const vectorField& uStart = fromOld ? u0_ : u_;
+    const scalarField& rhoStart = fromOld ? rho0_ : rho_;
+    const label n = rho_.size();
+
+    #pragma omp for schedule(static) nowait
+    for (label i = 0; i < nFluid_; ++i)
+    {
+        u_[i] = uStart[i] + dt*dudt_[i];
+        rho_[i] = rhoStart[i] + dt*drhodt_[i];
+    }
+    if (wallBoundary_->evolvesWallDensity())
+    {
+        #pragma omp for schedule(static) nowait
+        for (label i = nFluid_; i < n; ++i)
+        {
+            rho_[i] = rhoStart[i] + dt*drhodt_[i];
+        }
     }
 }
 

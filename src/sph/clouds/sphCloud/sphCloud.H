@@ -500,6 +500,21 @@ protected:
         //  (sphOpenMP.H); countEvaluations is safe on every thread
         virtual void computeRates() = 0;
 
+        //- The copies of storeOldState inside its parallel region (every
+        //  thread calls it; orphaned "#pragma omp for schedule(static)
+        //  nowait" loops: each particle on the thread that the step's
+        //  element-wise loops give it); derived clouds add theirs, sized
+        //  before the region (in their storeOldState)
+        virtual void storeOldFields();
+
+        //- The updates of advanceFields inside its parallel region (as
+        //  storeOldFields): the fluid's u and rho, the walls' rho where
+        //  the wall boundary evolves it; derived clouds replace or extend
+        //  them.  The loops over the same range share their particles the
+        //  same way (schedule(static)): a particle's updates in program
+        //  order on one thread, without barriers between the loops
+        virtual void advanceFieldsShared(const scalar dt, const bool fromOld);
+
         //- Every per-particle field (state, rates, work fields), for the
         //  parallel exchanges; derived clouds add theirs
         virtual void particleFields(particleFieldRefs& f);

@@ -470,6 +470,7 @@ void Foam::SPH::mixtureCloud::advanceWetting
     // the wetted length of the neighbour that wetted it.  Nothing else
     // changes at the switch (its s and m^f are kept: conserved exactly)
     const scalarField& start = fromOld ? wetting0_ : wetting_;
+    #pragma omp for schedule(static) nowait
     for (label i = 0; i < nFluid_; ++i)
     {
         if (start[i] >= 1)
@@ -711,9 +712,9 @@ void Foam::SPH::mixtureCloud::updateClosures()
     const bool keepWallPairs = stress_->active();
     const labelList& start = search_.neighbourStart();
     const label wallStart = start[nFluid_];
-    if (keepWallPairs)
+    #pragma omp single nowait
     {
-        #pragma omp single nowait
+        if (keepWallPairs)
         {
             const label nSlots = start[n] - wallStart;
             if (wallPairB_.size() < nSlots)
@@ -723,6 +724,9 @@ void Foam::SPH::mixtureCloud::updateClosures()
             }
             wallPairCount_.setSize(n - nFluid_);
         }
+        // The closing reduction's slots, for this team (its first use is
+        // after the fluid loop's barrier)
+        closureReduction_.setThreads(nTeamThreads());
     }
 
     // Planar in x-y (planarXY_): every particle at the first one's z,
@@ -732,8 +736,9 @@ void Foam::SPH::mixtureCloud::updateClosures()
     const scalar zPlane = n ? x_[0].z() : 0;
     label nOffPlane = 0;
 
-    #pragma omp for schedule(dynamic, sphChunk)
-    for (label a = 0; a < nFluid_; ++a)
+    // Each thread on its own particles first (ownedSchedule, sphOpenMP.H:
+    // those of the step's element-wise loops and of the pair loop)
+    forOwnedChunks(nFluid_, sphChunk, [&](const label a)
     {
         if (!(x_[a].z() == zPlane && u_[a].z() == 0 && Us_[a].z() == 0))
         {
@@ -769,13 +774,14 @@ void Foam::SPH::mixtureCloud::updateClosures()
         }
         maxSound2 =
             max(maxSound2, fastWaveSpeedSqr(c0Sqr, csSqr, alpha, rho_[a]/rhoS));
-    }
+    });
+    teamBarrier();
 
     // Walls: water volume, extrapolated sediment state (the reduction of
     // nOffPlane below is this loop's closing barrier)
-    #pragma omp for schedule(dynamic, sphChunk) nowait
-    for (label w = nFluid_; w < n; ++w)
+    forOwnedChunks(n - nFluid_, sphChunk, [&](const label j)
     {
+        const label w = nFluid_ + j;
         if (!(x_[w].z() == zPlane && uWall_[w].z() == 0)) ++nOffPlane;
         V_[w] = m_[w]/rho_[w];
 
@@ -815,7 +821,7 @@ void Foam::SPH::mixtureCloud::updateClosures()
             Ps_[w] = 0;
             Us_[w] = Zero;
         }
-    }
+    });
 
     // The 2D case in the x-y plane as its particles stand (the walls' u^s,
     // weighted means of the fluid's, have no z component either)
@@ -829,8 +835,7 @@ void Foam::SPH::mixtureCloud::updateClosures()
     // Sediment effective viscosity from the sediment shear rate
     if (stress_->active())
     {
-        #pragma omp for schedule(dynamic, sphChunk)
-        for (label a = 0; a < nFluid_; ++a)
+        forOwnedChunks(nFluid_, sphChunk, [&](const label a)
         {
             // mixtureRates applies the contact stresses where grains touch
             const bool contact = alphaS_[a] >= stress_->alphaMinFriction();
@@ -882,11 +887,13 @@ void Foam::SPH::mixtureCloud::updateClosures()
                 dpackingdt_[a] = 0;
             }
             maxNu = max(maxNu, muS_[a]/(max(alphaS_[a], 0.1)*rhoS));
-        }
+        });
+        teamBarrier();
 
-        #pragma omp for schedule(dynamic, sphChunk)
-        for (label w = nFluid_; w < n; ++w)
+        // (the closing reduction below is this loop's barrier)
+        forOwnedChunks(n - nFluid_, sphChunk, [&](const label j)
         {
+            const label w = nFluid_ + j;
             // The first wall pass's pairs, in its order
             scalar sumW = 0, sumMuW = 0;
             const label offset = start[w] - wallStart;
@@ -899,28 +906,44 @@ void Foam::SPH::mixtureCloud::updateClosures()
                 sumMuW += muS_[f]*Wwf;
             }
             muS_[w] = sumW > VSMALL ? sumMuW/sumW : 0;
-        }
+        });
     }
 
-    maxSound2 = maxReduction_.reduce(maxSound2, maxOp<scalar>());
-    maxNu = maxReduction_.reduce(maxNu, maxOp<scalar>());
-    maxLambda = maxReduction_.reduce(maxLambda, maxOp<scalar>());
-    if (poreExcess_.size())
-    {
-        maxCv = maxReduction_.reduce(maxCv, maxOp<scalar>());
-        #pragma omp master
-        maxConsolidationCoeff_ = maxCv;
-    }
-    nContact = countReduction_.reduce(nContact, plusOp<label>());
-    if (dilutedReaction_)
-    {
-        nDiluted = countReduction_.reduce(nDiluted, plusOp<label>());
-    }
+    // The team's extremes and counts in one reduction (max and integer
+    // sums: exact in any order); its barrier closes the loops above
+    closureExtremes part;
+    part.sound2 = maxSound2;
+    part.nu = maxNu;
+    part.lambda = maxLambda;
+    part.cv = maxCv;
+    part.nContact = nContact;
+    part.nDiluted = nDiluted;
+    const closureExtremes all = closureReduction_.reduce
+    (
+        part,
+        [](const closureExtremes& x, const closureExtremes& y)
+        {
+            closureExtremes r;
+            r.sound2 = max(x.sound2, y.sound2);
+            r.nu = max(x.nu, y.nu);
+            r.lambda = max(x.lambda, y.lambda);
+            r.cv = max(x.cv, y.cv);
+            r.nContact = x.nContact + y.nContact;
+            r.nDiluted = x.nDiluted + y.nDiluted;
+            return r;
+        }
+    );
+    nContact = all.nContact;
+    nDiluted = all.nDiluted;
     #pragma omp master
     {
-        maxSoundSpeed_ = sqrt(maxSound2);
-        maxNuS_ = maxNu;
-        maxDragRate_ = maxLambda;
+        maxSoundSpeed_ = sqrt(all.sound2);
+        maxNuS_ = all.nu;
+        maxDragRate_ = all.lambda;
+        if (poreExcess_.size())
+        {
+            maxConsolidationCoeff_ = all.cv;
+        }
     }
     threadProfile::mark(threadProfile::skeletonShear);
 
@@ -1445,10 +1468,9 @@ void Foam::SPH::mixtureCloud::advanceVelocities
     const bool implicit = dragIntegration_ == dragIntegrationType::implicit;
     const bool unsatScene = wetting_.size();
 
-    #pragma omp parallel if (x_.size() >= ompMinParticles_)
-    {
-    threadProfile::enter();
-    #pragma omp for schedule(dynamic, sphChunk)
+    // Inside advanceFields' parallel region: each particle on the thread
+    // of the region's other element-wise loops (no barrier)
+    #pragma omp for schedule(static) nowait
     for (label i = 0; i < nFluid_; ++i)
     {
         // Drag rates of u^f and u^s, and the shear rate of u^s
@@ -1495,8 +1517,6 @@ void Foam::SPH::mixtureCloud::advanceVelocities
         u_[i] = (Af*(1 + q + r) + As*p)/det;
         Us_[i] = (As*(1 + p) + Af*q)/det;
     }
-    threadProfile::mark(threadProfile::advanceFields);
-    }
 }
 
 
@@ -1524,11 +1544,14 @@ void Foam::SPH::mixtureCloud::computeRates()
      && wetting_.empty();
     const scalar alphaContact =
         stress_->active() ? stress_->alphaMinFriction() : GREAT;
-    #pragma omp for schedule(dynamic, sphChunk) nowait
-    for (label a = 0; a < nFluid_; ++a)
-    {
-        mixtureRates(a, fast, alphaContact);
-    }
+    // Each thread on its own particles first (ownedSchedule); no barrier:
+    // the walls' loop follows
+    forOwnedChunks
+    (
+        nFluid_,
+        sphChunk,
+        [&](const label a) { mixtureRates(a, fast, alphaContact); }
+    );
     countWaterTerms();
     if (dispersion_->active())
     {
@@ -1816,43 +1839,117 @@ Foam::label Foam::SPH::mixtureCloud::nSedimentFields() const
 }
 
 
+namespace
+{
+
+//- to = from (sized before), element-wise inside a parallel region
+template<class Type>
+void copyShared(const Foam::UList<Type>& from, Foam::UList<Type>& to)
+{
+    const Foam::label n = from.size();
+    #pragma omp for schedule(static) nowait
+    for (Foam::label j = 0; j < n; ++j)
+    {
+        to[j] = from[j];
+    }
+}
+
+} // End anonymous namespace
+
+
 void Foam::SPH::mixtureCloud::storeOldState()
 {
+    // The copies sized here and made in the base class's region
+    // (storeOldFields)
+    if (hasSediment())
+    {
+        alphaS0_.setSize(alphaS_.size());
+        Us0_.setSize(Us_.size());
+        if (sedVol_.size()) sedVol0_.setSize(sedVol_.size());
+        if (packing_.size()) packing0_.setSize(packing_.size());
+        if (poreExcess_.size()) poreExcess0_.setSize(poreExcess_.size());
+        if (wetting_.size()) wetting0_.setSize(wetting_.size());
+    }
     singlePhaseCloud::storeOldState();
     if (!hasSediment()) return;
 
-    alphaS0_ = alphaS_;
-    Us0_ = Us_;
-    if (sedVol_.size())
-    {
-        sedVol0_ = sedVol_;
-    }
-    if (packing_.size())
-    {
-        packing0_ = packing_;
-    }
-    if (poreExcess_.size())
-    {
-        poreExcess0_ = poreExcess_;
-    }
-    if (wetting_.size())
-    {
-        wetting0_ = wetting_;
-    }
     closures0_ = {maxSoundSpeed_, maxNuS_, maxDragRate_};
+}
+
+
+void Foam::SPH::mixtureCloud::storeOldFields()
+{
+    singlePhaseCloud::storeOldFields();
+    if (!hasSediment()) return;
+
+    // Element-wise over the same ranges as the base class's copies
+    copyShared(alphaS_, alphaS0_);
+    copyShared(Us_, Us0_);
+    if (sedVol_.size()) copyShared(sedVol_, sedVol0_);
+    if (packing_.size()) copyShared(packing_, packing0_);
+    if (poreExcess_.size()) copyShared(poreExcess_, poreExcess0_);
+    if (wetting_.size()) copyShared(wetting_, wetting0_);
 }
 
 
 void Foam::SPH::mixtureCloud::advanceFields(const scalar dt, const bool fromOld)
 {
+    if (!hasSediment())
+    {
+        singlePhaseCloud::advanceFields(dt, fromOld);
+        return;
+    }
+
+    // The region's scratch (advanceFieldsShared)
+    if (!fromOld)
+    {
+        ufStart_.setSize(nFluid_);
+    }
+    clipped_.setSize(nFluid_);
+    clippedCounts_.setSize(maxThreads());
+    clippedCounts_ = 0;
+
+    // One parallel region for every update (advanceFieldsShared), then the
+    // walls' density bound (the base class)
+    singlePhaseCloud::advanceFields(dt, fromOld);
+
+    // The clipped volume summed in index order (the same double on any
+    // thread count; +0 when nothing was clipped, as the sum of the zeros)
+    scalar clipped = 0;
+    if (sum(clippedCounts_))
+    {
+        for (label i = 0; i < nFluid_; ++i)
+        {
+            clipped += clipped_[i];
+        }
+    }
+    clippedVolume_ += clipped;
+}
+
+
+void Foam::SPH::mixtureCloud::advanceFieldsShared
+(
+    const scalar dt,
+    const bool fromOld
+)
+{
+    if (!hasSediment())
+    {
+        singlePhaseCloud::advanceFieldsShared(dt, fromOld);
+        return;
+    }
+
+    // Inside advanceFields' parallel region: every loop over the fluid
+    // particles schedule(static), so each particle's updates run on one
+    // thread in the order written here, without barriers
     const scalarField& alphaStart = fromOld ? alphaS0_ : alphaS_;
-    const bool conservative =
-        hasSediment() && conservation_ == conservationType::conservative;
+    const bool conservative = conservation_ == conservationType::conservative;
     if (conservative)
     {
         // The partial water density advances from its start value, taken
         // before the base class overwrites rho^f
         const scalarField& rhoStart = fromOld ? rho0_ : rho_;
+        #pragma omp for schedule(static) nowait
         for (label i = 0; i < nFluid_; ++i)
         {
             partialDensity_[i] =
@@ -1862,15 +1959,13 @@ void Foam::SPH::mixtureCloud::advanceFields(const scalar dt, const bool fromOld)
 
     // The water velocity the update starts from: the base class below
     // overwrites the current one
-    vectorField ufCurrent;
-    if (hasSediment() && !fromOld)
+    if (!fromOld)
     {
-        ufCurrent = SubList<vector>(u_, nFluid_);
+        copyShared(SubList<vector>(u_, nFluid_), ufStart_);
     }
 
     // rho^f (and the DBC wall density), and u^f without drag
-    singlePhaseCloud::advanceFields(dt, fromOld);
-    if (!hasSediment()) return;
+    singlePhaseCloud::advanceFieldsShared(dt, fromOld);
 
     // u^f and u^s through the drag exchange (which replaces the base
     // class's u^f)
@@ -1880,22 +1975,26 @@ void Foam::SPH::mixtureCloud::advanceFields(const scalar dt, const bool fromOld)
     }
     else
     {
-        advanceVelocities(dt, ufCurrent, Us_);
+        advanceVelocities(dt, ufStart_, Us_);
     }
 
     const scalar alphaMax = sediment_->alphaMax();
     const scalarField& sedStart = fromOld ? sedVol0_ : sedVol_;
 
-    scalar clipped = 0;
+    // Each particle's clipped volume, summed in order by advanceFields
+    label nClipped = 0;
+    #pragma omp for schedule(static) nowait
     for (label i = 0; i < nFluid_; ++i)
     {
         if (conservative)
         {
             sedVol_[i] = sedStart[i] + dt*dsedVoldt_[i];
-            clipped += updateFromConservedAmounts(i);
+            clipped_[i] = updateFromConservedAmounts(i);
+            if (clipped_[i] != 0) ++nClipped;
             continue;
         }
 
+        clipped_[i] = 0;
         const scalar a = alphaStart[i] + dt*dalphaSdt_[i];
         const scalar bounded = min(max(a, 0), alphaMax);
         if (bounded != a)
@@ -1903,16 +2002,18 @@ void Foam::SPH::mixtureCloud::advanceFields(const scalar dt, const bool fromOld)
             alphaS_[i] = a;
             const scalar unclipped = a*volume(i);
             alphaS_[i] = bounded;
-            clipped += unclipped - bounded*volume(i);
+            clipped_[i] = unclipped - bounded*volume(i);
+            ++nClipped;
         }
         alphaS_[i] = bounded;
     }
-    clippedVolume_ += clipped;
+    clippedCounts_[threadNo()] = nClipped;
 
     if (packing_.size())
     {
         // The structural packing, from its start value, within [0, alphaMax]
         const scalarField& packingStart = fromOld ? packing0_ : packing_;
+        #pragma omp for schedule(static) nowait
         for (label i = 0; i < nFluid_; ++i)
         {
             packing_[i] =
@@ -1926,6 +2027,7 @@ void Foam::SPH::mixtureCloud::advanceFields(const scalar dt, const bool fromOld)
         // at most P^s (a liquefied skeleton carries nothing)
         const scalarField& startValue = fromOld ? poreExcess0_ : poreExcess_;
         const scalar alphaContact = stress_->alphaMinFriction();
+        #pragma omp for schedule(static) nowait
         for (label i = 0; i < nFluid_; ++i)
         {
             poreExcess_[i] =

@@ -415,6 +415,24 @@ private:
         scalarField wallPairW_;
         labelList wallPairCount_;
 
+        //- updateClosures' team-wide values (largest wave speed^2,
+        //  viscosity, drag rate, c_v; contact and diluted counts), reduced
+        //  together: one barrier
+        struct closureExtremes
+        {
+            scalar sound2 = 0, nu = 0, lambda = 0, cv = 0;
+            label nContact = 0, nDiluted = 0;
+        };
+        teamReduction<closureExtremes> closureReduction_;
+
+        //- advanceFields' scratch: u^f at the start of the predictor (the
+        //  update overwrites u^f), each particle's clipped sediment volume
+        //  (summed in index order after the region) and each thread's
+        //  count of clipped particles
+        vectorField ufStart_;
+        scalarField clipped_;
+        labelList clippedCounts_;
+
         //- This evaluation's particles lie in the x-y plane of a 2D case
         //  (one z; u^f, u^s, the walls' uWall and g without z component,
         //  exactly): the skeleton's strain rate and the compiled pair
@@ -598,7 +616,7 @@ private:
         __attribute__((flatten)) void mixtureRatesWith(const label a);
 
         //- Advance u^f, u^s through the drag exchange from their start
-        //  values
+        //  values (inside advanceFields' parallel region, element-wise)
         void advanceVelocities
         (
             const scalar dt,
@@ -612,6 +630,11 @@ protected:
     // Protected Member Functions
 
         virtual void computeRates();
+        //- Adds the copies of the sediment state
+        virtual void storeOldFields();
+        //- The fluid's updates through the drag exchange and of the
+        //  sediment state, element-wise in advanceFields' region
+        virtual void advanceFieldsShared(const scalar dt, const bool fromOld);
         //- Adds the sediment fields (mixtureCloudParallel.C)
         virtual void particleFields(particleFieldRefs& f);
         //- Adds the sediment rates and the implicit update's
