@@ -7,8 +7,8 @@ Description
     each other on the same object with a barrier between them (the reset
     without a barrier of its own), on a team of 2 and serially; a thread
     first does the range schedule(static) gives it, from the front, and a
-    thread that is held up loses only the back of its range to the other
-    (stealing).
+    thread that is held up inside the loop loses only the back of its range
+    to the other (stealing); one that starts the loop late, all of it.
 
 \*---------------------------------------------------------------------------*/
 
@@ -169,6 +169,67 @@ TEST_CASE
     CHECK(byThread[begin1] == 1);
     CHECK(switches <= 1);
     CHECK(stolen > (end1 - begin1)/2);
+}
+
+
+TEST_CASE
+(
+    "ownedSchedule gives the whole range of a thread that starts the loop"
+    " late to the others",
+    "[openmp][ownedSchedule]"
+)
+{
+    ownedSchedule schedule;
+    schedule.setThreads(2);
+    const label n = 4096;
+    const label chunk = 32;
+    std::vector<int> byThread(n, -1);
+    std::vector<std::atomic<int>> visits(n);
+    for (auto& v : visits) v = 0;
+    int teamSize = 1;
+
+    #pragma omp parallel num_threads(2)
+    {
+        #pragma omp master
+        teamSize = nTeamThreads();
+
+        // A first loop on the object (the second starts from a used-up
+        // cursor of the previous loop, as in the solver)
+        schedule.forChunks(n, chunk, [&](const label i) { ++visits[i]; });
+        teamBarrier();
+
+        // Thread 1 is held up 300 ms before the second loop (late out of
+        // the barrier, or descheduled): its range must not wait for it
+        if (threadNo() == 1)
+        {
+            std::this_thread::sleep_for(std::chrono::milliseconds(300));
+        }
+        schedule.forChunks
+        (
+            n,
+            chunk,
+            [&](const label i)
+            {
+                ++visits[i];
+                byThread[i] = threadNo();
+            }
+        );
+    }
+
+    label wrong = 0;
+    for (label i = 0; i < n; ++i) if (visits[i] != 2) ++wrong;
+    REQUIRE(wrong == 0);
+
+    if (teamSize < 2)
+    {
+        WARN("the team got one thread: stealing not tested");
+        return;
+    }
+
+    // Thread 0 did its own range and all of thread 1's
+    label notByThread0 = 0;
+    for (label i = 0; i < n; ++i) if (byThread[i] != 0) ++notByThread0;
+    CHECK(notByThread0 == 0);
 }
 
 

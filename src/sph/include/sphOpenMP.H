@@ -207,39 +207,79 @@ public:
 //  forChunks is called by every thread of the team (or serially), like
 //  "#pragma omp for nowait": no barrier at its end.  Two loops on the same
 //  object need a barrier between them (the team's loops have one: a
-//  reduction or the end of a phase), because a thread resets its own
-//  range at the start of a loop: after a barrier every range is used up,
-//  so a thread that looks at another's range before its owner reset it
-//  finds it empty (it then leaves it to the owner), never stale work.
+//  reduction or the end of a phase).  Each cursor carries the number of
+//  the loop it belongs to (its epoch: every thread of a team counts the
+//  loops it calls, the same sequence on every thread, from setThreads):
+//  a thread that finds another's cursor still at the previous loop knows
+//  that its owner has not started this loop yet (late out of the barrier,
+//  or descheduled) and takes that whole range from the back, starting the
+//  cursor for the owner; the owner then finds its cursor started and only
+//  takes what is left from the front.  So a thread held up before a loop
+//  holds back nothing, one held up inside it at most its chunk.
 //- False if the environment sets SPH_OWNED_SCHEDULE=0: ownedSchedule then
 //  shares its loops as schedule(dynamic, sphChunk), for comparisons
 extern const bool ownedScheduleOn;
 
 class ownedSchedule
 {
-    //- Atomics between two threads' cursors (128 bytes: never one line)
+    //- Atomics between two threads' cursors (128 bytes: never one line);
+    //  the thread's loop count is the next slot, in the same line
     static const int stride_ = 16;
 
-    //- One cursor per thread: its range's next front (low 32 bits) and
-    //  end (high 32 bits)
+    //- Bits of a cursor's front and end (loops of up to 2^28 - 1
+    //  indices; longer ones are shared as schedule(dynamic)) and of its
+    //  epoch (the loop count modulo 256: two threads are never more than
+    //  one loop apart on one object)
+    static const int indexBits_ = 28;
+    static const std::uint64_t indexMask_ = (std::uint64_t(1) << 28) - 1;
+    static const std::uint64_t epochMask_ = 255;
+
+    //- One cursor per thread: its range's next front, end and epoch; and
+    //  (the next slot) the thread's own count of loops
     std::unique_ptr<std::atomic<std::uint64_t>[]> cursors_;
 
     //- Threads the cursors are allocated for
     label nCursors_;
 
-    static std::uint64_t pack(const label front, const label end)
+    static std::uint64_t pack
+    (
+        const std::uint64_t epoch,
+        const label front,
+        const label end
+    )
     {
         return
-            (std::uint64_t(std::uint32_t(end)) << 32)
-          | std::uint64_t(std::uint32_t(front));
+            (epoch << (2*indexBits_))
+          | (std::uint64_t(end) << indexBits_)
+          | std::uint64_t(front);
     }
     static label frontOf(const std::uint64_t c)
     {
-        return label(std::uint32_t(c));
+        return label(c & indexMask_);
     }
     static label endOf(const std::uint64_t c)
     {
-        return label(std::uint32_t(c >> 32));
+        return label((c >> indexBits_) & indexMask_);
+    }
+    static std::uint64_t epochOf(const std::uint64_t c)
+    {
+        return c >> (2*indexBits_);
+    }
+
+    //- The range schedule(static) gives thread t of nT over n
+    static void staticRange
+    (
+        const label n,
+        const label nT,
+        const label t,
+        label& begin,
+        label& end
+    )
+    {
+        const label q = n/nT;
+        const label r = n % nT;
+        begin = t*q + (t < r ? t : r);
+        end = begin + q + (t < r ? 1 : 0);
     }
 
 public:
@@ -251,17 +291,20 @@ public:
         setThreads(maxThreads());
     }
 
-    //- Room for teams of n threads (outside a parallel region)
+    //- Room for teams of n threads, every cursor empty and every loop
+    //  count 0 (outside a parallel region, before each region that uses
+    //  the object: the threads' counts must agree)
     void setThreads(const label n)
     {
         if (nCursors_ < n)
         {
             cursors_.reset(new std::atomic<std::uint64_t>[n*stride_]);
-            for (label t = 0; t < n; ++t)
-            {
-                cursors_[t*stride_].store(0);
-            }
             nCursors_ = n;
+        }
+        for (label t = 0; t < nCursors_; ++t)
+        {
+            cursors_[t*stride_].store(0);
+            cursors_[t*stride_ + 1].store(0);
         }
     }
 
@@ -275,27 +318,49 @@ public:
             for (label i = 0; i < n; ++i) body(i);
             return;
         }
-        if (nT > nCursors_ || !ownedScheduleOn)
+        if
+        (
+            nT > nCursors_ || !ownedScheduleOn
+         || std::uint64_t(n) > indexMask_
+        )
         {
             // A team larger than setThreads prepared (not in the solver),
-            // or the comparison SPH_OWNED_SCHEDULE=0
+            // the comparison SPH_OWNED_SCHEDULE=0, or a loop too long for
+            // the cursors
             #pragma omp for schedule(dynamic, sphChunk) nowait
             for (label i = 0; i < n; ++i) body(i);
             return;
         }
         const label t = threadNo();
 
-        // This thread's range, as schedule(static) gives it
-        const label q = n/nT;
-        const label r = n % nT;
-        const label begin = t*q + (t < r ? t : r);
-        const label end = begin + q + (t < r ? 1 : 0);
+        // This loop's epoch (the thread's own count, relaxed: only this
+        // thread writes it)
+        std::atomic<std::uint64_t>& count = cursors_[t*stride_ + 1];
+        const std::uint64_t epoch =
+            (count.load(std::memory_order_relaxed) + 1) & epochMask_;
+        count.store(epoch, std::memory_order_relaxed);
 
+        // This thread's range, as schedule(static) gives it, unless
+        // another thread has started it for this loop already
+        label begin, end;
+        staticRange(n, nT, t, begin, end);
         std::atomic<std::uint64_t>& own = cursors_[t*stride_];
-        own.store(pack(begin, end), std::memory_order_release);
+        std::uint64_t c = own.load(std::memory_order_acquire);
+        while (epochOf(c) != epoch)
+        {
+            if
+            (
+                own.compare_exchange_weak
+                (
+                    c, pack(epoch, begin, end), std::memory_order_acq_rel
+                )
+            )
+            {
+                c = pack(epoch, begin, end);
+            }
+        }
 
         // The own range from the front
-        std::uint64_t c = own.load(std::memory_order_acquire);
         while (frontOf(c) < endOf(c))
         {
             const label f = frontOf(c);
@@ -304,7 +369,7 @@ public:
             (
                 own.compare_exchange_weak
                 (
-                    c, pack(f2, endOf(c)), std::memory_order_acq_rel
+                    c, pack(epoch, f2, endOf(c)), std::memory_order_acq_rel
                 )
             )
             {
@@ -313,27 +378,32 @@ public:
             }
         }
 
-        // Then the others' ranges from the back
+        // Then the others' ranges from the back: a range whose owner has
+        // not started this loop is whole (the thief starts its cursor)
         for (label s = 1; s < nT; ++s)
         {
-            std::atomic<std::uint64_t>& other =
-                cursors_[((t + s) % nT)*stride_];
-            std::uint64_t o = other.load(std::memory_order_acquire);
-            while (frontOf(o) < endOf(o))
+            const label other = (t + s) % nT;
+            label oBegin, oEnd;
+            staticRange(n, nT, other, oBegin, oEnd);
+            std::atomic<std::uint64_t>& cur = cursors_[other*stride_];
+            std::uint64_t o = cur.load(std::memory_order_acquire);
+            for (;;)
             {
-                const label e = endOf(o);
-                const label e2 =
-                    e - chunk > frontOf(o) ? e - chunk : frontOf(o);
+                const bool started = epochOf(o) == epoch;
+                const label f = started ? frontOf(o) : oBegin;
+                const label e = started ? endOf(o) : oEnd;
+                if (f >= e) break;
+                const label e2 = e - chunk > f ? e - chunk : f;
                 if
                 (
-                    other.compare_exchange_weak
+                    cur.compare_exchange_weak
                     (
-                        o, pack(frontOf(o), e2), std::memory_order_acq_rel
+                        o, pack(epoch, f, e2), std::memory_order_acq_rel
                     )
                 )
                 {
                     for (label i = e2; i < e; ++i) body(i);
-                    o = other.load(std::memory_order_acquire);
+                    o = cur.load(std::memory_order_acquire);
                 }
             }
         }
