@@ -637,6 +637,7 @@ void Foam::SPH::mixtureCloud::compactUnderOwnWeight()
 }
 
 
+inline __attribute__((always_inline))
 Foam::scalar Foam::SPH::mixtureCloud::volume(const label i) const
 {
     return
@@ -673,6 +674,7 @@ void Foam::SPH::mixtureCloud::setConservedAmounts()
 }
 
 
+inline __attribute__((always_inline))
 Foam::scalar Foam::SPH::mixtureCloud::updateFromConservedAmounts
 (
     const label i
@@ -737,8 +739,11 @@ void Foam::SPH::mixtureCloud::updateClosures()
     label nOffPlane = 0;
 
     // Each thread on its own particles first (ownedSchedule, sphOpenMP.H:
-    // those of the step's element-wise loops and of the pair loop)
-    forOwnedChunks(nFluid_, sphChunk, [&](const label a)
+    // those of the step's element-wise loops and of the pair loop); the
+    // bodies forced inline (g++ otherwise calls each as a function per
+    // particle, its sums in memory)
+    const bool stressActive = stress_->active();
+    auto fluidClosures = [&](const label a) __attribute__((always_inline))
     {
         if (!(x_[a].z() == zPlane && u_[a].z() == 0 && Us_[a].z() == 0))
         {
@@ -746,8 +751,8 @@ void Foam::SPH::mixtureCloud::updateClosures()
         }
         V_[a] = volume(a);
         const scalar alpha = alphaS_[a];
-        const scalar packing = stress_->active() ? contactPacking(a) : 0;
-        Ps_[a] = stress_->active() ? stress_->pressure(packing) : 0;
+        const scalar packing = stressActive ? contactPacking(a) : 0;
+        Ps_[a] = stressActive ? stress_->pressure(packing) : 0;
 
         const scalar magUr = mag(u_[a] - Us_[a]);
         beta_[a] = drag_->K(alpha, magUr);
@@ -758,7 +763,7 @@ void Foam::SPH::mixtureCloud::updateClosures()
         maxLambda = max(maxLambda, lambda);
 
         const scalar modulus =
-            stress_->active() ? stress_->pressureModulus(packing) : 0;
+            stressActive ? stress_->pressureModulus(packing) : 0;
         const scalar csSqr = modulus/rhoS;
         if (poreExcess_.size())
         {
@@ -774,12 +779,13 @@ void Foam::SPH::mixtureCloud::updateClosures()
         }
         maxSound2 =
             max(maxSound2, fastWaveSpeedSqr(c0Sqr, csSqr, alpha, rho_[a]/rhoS));
-    });
+    };
+    forOwnedChunks(nFluid_, sphChunk, fluidClosures);
     teamBarrier();
 
     // Walls: water volume, extrapolated sediment state (the reduction of
     // nOffPlane below is this loop's closing barrier)
-    forOwnedChunks(n - nFluid_, sphChunk, [&](const label j)
+    auto wallClosures = [&](const label j) __attribute__((always_inline))
     {
         const label w = nFluid_ + j;
         if (!(x_[w].z() == zPlane && uWall_[w].z() == 0)) ++nOffPlane;
@@ -821,7 +827,8 @@ void Foam::SPH::mixtureCloud::updateClosures()
             Ps_[w] = 0;
             Us_[w] = Zero;
         }
-    });
+    };
+    forOwnedChunks(n - nFluid_, sphChunk, wallClosures);
 
     // The 2D case in the x-y plane as its particles stand (the walls' u^s,
     // weighted means of the fluid's, have no z component either)
@@ -835,7 +842,7 @@ void Foam::SPH::mixtureCloud::updateClosures()
     // Sediment effective viscosity from the sediment shear rate
     if (stress_->active())
     {
-        forOwnedChunks(nFluid_, sphChunk, [&](const label a)
+        auto fluidShear = [&](const label a) __attribute__((always_inline))
         {
             // mixtureRates applies the contact stresses where grains touch
             const bool contact = alphaS_[a] >= stress_->alphaMinFriction();
@@ -887,11 +894,12 @@ void Foam::SPH::mixtureCloud::updateClosures()
                 dpackingdt_[a] = 0;
             }
             maxNu = max(maxNu, muS_[a]/(max(alphaS_[a], 0.1)*rhoS));
-        });
+        };
+        forOwnedChunks(nFluid_, sphChunk, fluidShear);
         teamBarrier();
 
         // (the closing reduction below is this loop's barrier)
-        forOwnedChunks(n - nFluid_, sphChunk, [&](const label j)
+        auto wallShear = [&](const label j) __attribute__((always_inline))
         {
             const label w = nFluid_ + j;
             // The first wall pass's pairs, in its order
@@ -906,7 +914,8 @@ void Foam::SPH::mixtureCloud::updateClosures()
                 sumMuW += muS_[f]*Wwf;
             }
             muS_[w] = sumW > VSMALL ? sumMuW/sumW : 0;
-        });
+        };
+        forOwnedChunks(n - nFluid_, sphChunk, wallShear);
     }
 
     // The team's extremes and counts in one reduction (max and integer
@@ -1546,12 +1555,11 @@ void Foam::SPH::mixtureCloud::computeRates()
         stress_->active() ? stress_->alphaMinFriction() : GREAT;
     // Each thread on its own particles first (ownedSchedule); no barrier:
     // the walls' loop follows
-    forOwnedChunks
-    (
-        nFluid_,
-        sphChunk,
-        [&](const label a) { mixtureRates(a, fast, alphaContact); }
-    );
+    auto rates = [&](const label a) __attribute__((always_inline))
+    {
+        mixtureRates(a, fast, alphaContact);
+    };
+    forOwnedChunks(nFluid_, sphChunk, rates);
     countWaterTerms();
     if (dispersion_->active())
     {

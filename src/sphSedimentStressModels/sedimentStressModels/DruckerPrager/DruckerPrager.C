@@ -28,6 +28,8 @@ Foam::SPH::sedimentStressModels::DruckerPrager::DruckerPrager
 :
     sedimentStressModel(dict, sediment, water),
     phi_(readFrictionAngle(dict, 28.5)),
+    sinPhi_(sin(phi_)),
+    cosPhi_(cos(phi_)),
     c_(getNonNegativeOrDefault(dict, "c", 0))
 {}
 
@@ -38,8 +40,8 @@ Foam::scalar Foam::SPH::sedimentStressModels::DruckerPrager::yieldStress
     const scalar Ps
 ) const
 {
-    const scalar cohesion = alphaS > alphaMinFriction_ ? c_*cos(phi_) : 0;
-    return cohesion + max(Ps, scalar(0))*sin(phi_);
+    const scalar cohesion = alphaS > alphaMinFriction_ ? c_*cosPhi_ : 0;
+    return cohesion + max(Ps, scalar(0))*sinPhi_;
 }
 
 

@@ -66,6 +66,12 @@ class DruckerPrager
         //- Friction angle [rad]
         const scalar phi_;
 
+        //- sin(phi), once (not per particle evaluation: the same double)
+        const scalar sinPhi_;
+
+        //- cos(phi), once
+        const scalar cosPhi_;
+
         //- Cohesion [Pa]
         const scalar c_;
 

@@ -26,7 +26,8 @@ Foam::SPH::sedimentStressModels::JohnsonJackson::JohnsonJackson
 )
 :
     sedimentStressModel(dict, sediment, water),
-    phi_(readFrictionAngle(dict, 28.5))
+    phi_(readFrictionAngle(dict, 28.5)),
+    sinPhi_(sin(phi_))
 {}
 
 
@@ -38,7 +39,7 @@ Foam::scalar Foam::SPH::sedimentStressModels::JohnsonJackson::viscosity
 ) const
 {
     // rho^s nu_f, nu_f = 0.5 [s] (P^s/rho^s) sin(phi)
-    return capViscosity(0.5*max(Ps, scalar(0))*sin(phi_));
+    return capViscosity(0.5*max(Ps, scalar(0))*sinPhi_);
 }
 
 // ************************************************************************* //

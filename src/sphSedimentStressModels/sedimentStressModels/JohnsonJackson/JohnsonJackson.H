@@ -59,6 +59,9 @@ class JohnsonJackson
         //- Internal friction angle [rad]
         const scalar phi_;
 
+        //- sin(phi), once (not per particle evaluation: the same double)
+        const scalar sinPhi_;
+
 
 public:
 

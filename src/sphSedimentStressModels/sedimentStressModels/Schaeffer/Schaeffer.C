@@ -26,7 +26,8 @@ Foam::SPH::sedimentStressModels::Schaeffer::Schaeffer
 )
 :
     sedimentStressModel(dict, sediment, water),
-    phi_(readFrictionAngle(dict, 28.5))
+    phi_(readFrictionAngle(dict, 28.5)),
+    sinPhi_(sin(phi_))
 {}
 
 
@@ -64,7 +65,7 @@ Foam::scalar Foam::SPH::sedimentStressModels::Schaeffer::viscosity
     // |D|/2: the yield-type stress P^s sin(phi) over |D|, regularised as
     // selected (the source's + SMALL and maxNut cap: viscosityRegularisation
     // cap)
-    return shearViscosity(max(Ps, scalar(0))*sin(phi_), magD);
+    return shearViscosity(max(Ps, scalar(0))*sinPhi_, magD);
 }
 
 // ************************************************************************* //

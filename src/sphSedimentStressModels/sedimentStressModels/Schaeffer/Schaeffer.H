@@ -67,6 +67,9 @@ class Schaeffer
         //- Internal friction angle [rad]
         const scalar phi_;
 
+        //- sin(phi), once (not per particle evaluation: the same double)
+        const scalar sinPhi_;
+
 
 public:
 
