@@ -227,7 +227,7 @@ class ownedSchedule
     static const int stride_ = 16;
 
     //- Bits of a cursor's front and end (loops of up to 2^28 - 1
-    //  indices; longer ones are shared as schedule(dynamic)) and of its
+    //  indices; longer ones are split as schedule(static)) and of its
     //  epoch (the loop count modulo 256: two threads are never more than
     //  one loop apart on one object)
     static const int indexBits_ = 28;
@@ -235,7 +235,9 @@ class ownedSchedule
     static const std::uint64_t epochMask_ = 255;
 
     //- One cursor per thread: its range's next front, end and epoch; and
-    //  (the next slot) the thread's own count of loops
+    //  (the next slot) the thread's own count of loops.  After them (slot
+    //  nCursors_*stride_) the shared next index and epoch of
+    //  SPH_OWNED_SCHEDULE=0's dynamic chunks
     std::unique_ptr<std::atomic<std::uint64_t>[]> cursors_;
 
     //- Threads the cursors are allocated for
@@ -284,6 +286,191 @@ class ownedSchedule
 
 public:
 
+    //- One thread's share of one loop over [0, n): every thread of the
+    //  team makes one at the loop's start (or serially), then takes its
+    //  chunks [f, e) with next until it returns false:
+    //      ownedSchedule::range r(schedule, n, chunk);
+    //      for (label f = 0, e = 0; r.next(f, e);)
+    //          for (label i = f; i < e; ++i) { ... }
+    //  The loop's body stays in the calling function (its sums in
+    //  registers, not captured by a closure).
+    class range
+    {
+        ownedSchedule& s_;
+        const label n_, chunk_;
+        label nT_, t_;
+        std::uint64_t epoch_;
+
+        //- serial: [0, n) once; split: the static range once (a team
+        //  larger than setThreads prepared, or n beyond the cursors);
+        //  owned; dynamic (SPH_OWNED_SCHEDULE=0)
+        enum modes { serial, split, owned, dynamic } mode_;
+
+        //- serial, split: the range given yet; owned: 0 while on the own
+        //  range, then s while stealing from thread t + s
+        label stage_;
+
+    public:
+
+        range(ownedSchedule& s, const label n, const label chunk)
+        :
+            s_(s),
+            n_(n),
+            chunk_(chunk),
+            nT_(nTeamThreads()),
+            t_(threadNo()),
+            epoch_(0),
+            mode_(serial),
+            stage_(0)
+        {
+            if (nT_ == 1) return;
+            if (nT_ > s_.nCursors_ || std::uint64_t(n_) > indexMask_)
+            {
+                mode_ = split;
+                return;
+            }
+
+            // This loop's epoch: the thread's own count (relaxed: only
+            // this thread writes it)
+            std::atomic<std::uint64_t>& count = s_.cursors_[t_*stride_ + 1];
+            epoch_ = (count.load(std::memory_order_relaxed) + 1) & epochMask_;
+            count.store(epoch_, std::memory_order_relaxed);
+
+            if (!ownedScheduleOn)
+            {
+                mode_ = dynamic;
+                return;
+            }
+            mode_ = owned;
+
+            // The own range, as schedule(static) gives it, unless another
+            // thread has started it for this loop already
+            label begin, end;
+            staticRange(n_, nT_, t_, begin, end);
+            std::atomic<std::uint64_t>& own = s_.cursors_[t_*stride_];
+            std::uint64_t c = own.load(std::memory_order_acquire);
+            while (epochOf(c) != epoch_)
+            {
+                if
+                (
+                    own.compare_exchange_weak
+                    (
+                        c, pack(epoch_, begin, end), std::memory_order_acq_rel
+                    )
+                )
+                {
+                    break;
+                }
+            }
+        }
+
+        //- The next chunk [f, e) of this thread; false when none is left
+        bool next(label& f, label& e)
+        {
+            if (mode_ == serial || mode_ == split)
+            {
+                if (stage_) return false;
+                stage_ = 1;
+                if (mode_ == serial)
+                {
+                    f = 0;
+                    e = n_;
+                }
+                else
+                {
+                    staticRange(n_, nT_, t_, f, e);
+                }
+                return f < e;
+            }
+            if (mode_ == dynamic)
+            {
+                // One shared next index, started by the first thread of
+                // the loop (its epoch)
+                std::atomic<std::uint64_t>& shared =
+                    s_.cursors_[s_.nCursors_*stride_];
+                std::uint64_t o = shared.load(std::memory_order_acquire);
+                for (;;)
+                {
+                    const label i = epochOf(o) == epoch_ ? frontOf(o) : 0;
+                    if (i >= n_) return false;
+                    const label i2 = i + chunk_ < n_ ? i + chunk_ : n_;
+                    if
+                    (
+                        shared.compare_exchange_weak
+                        (
+                            o, pack(epoch_, i2, 0), std::memory_order_acq_rel
+                        )
+                    )
+                    {
+                        f = i;
+                        e = i2;
+                        return true;
+                    }
+                }
+            }
+
+            // owned: the own range from the front
+            if (stage_ == 0)
+            {
+                std::atomic<std::uint64_t>& own = s_.cursors_[t_*stride_];
+                std::uint64_t c = own.load(std::memory_order_acquire);
+                while (frontOf(c) < endOf(c))
+                {
+                    const label c0 = frontOf(c);
+                    const label c1 =
+                        c0 + chunk_ < endOf(c) ? c0 + chunk_ : endOf(c);
+                    if
+                    (
+                        own.compare_exchange_weak
+                        (
+                            c, pack(epoch_, c1, endOf(c)),
+                            std::memory_order_acq_rel
+                        )
+                    )
+                    {
+                        f = c0;
+                        e = c1;
+                        return true;
+                    }
+                }
+                stage_ = 1;
+            }
+
+            // Then the others' ranges from the back: a range whose owner
+            // has not started this loop is whole (the thief starts its
+            // cursor)
+            for (; stage_ < nT_; ++stage_)
+            {
+                const label other = (t_ + stage_) % nT_;
+                label oBegin, oEnd;
+                staticRange(n_, nT_, other, oBegin, oEnd);
+                std::atomic<std::uint64_t>& cur = s_.cursors_[other*stride_];
+                std::uint64_t o = cur.load(std::memory_order_acquire);
+                for (;;)
+                {
+                    const bool started = epochOf(o) == epoch_;
+                    const label o0 = started ? frontOf(o) : oBegin;
+                    const label o1 = started ? endOf(o) : oEnd;
+                    if (o0 >= o1) break;
+                    const label o2 = o1 - chunk_ > o0 ? o1 - chunk_ : o0;
+                    if
+                    (
+                        cur.compare_exchange_weak
+                        (
+                            o, pack(epoch_, o0, o2), std::memory_order_acq_rel
+                        )
+                    )
+                    {
+                        f = o2;
+                        e = o1;
+                        return true;
+                    }
+                }
+            }
+            return false;
+        }
+    };
+
     ownedSchedule()
     :
         nCursors_(0)
@@ -298,10 +485,10 @@ public:
     {
         if (nCursors_ < n)
         {
-            cursors_.reset(new std::atomic<std::uint64_t>[n*stride_]);
+            cursors_.reset(new std::atomic<std::uint64_t>[(n + 1)*stride_]);
             nCursors_ = n;
         }
-        for (label t = 0; t < nCursors_; ++t)
+        for (label t = 0; t <= nCursors_; ++t)
         {
             cursors_[t*stride_].store(0);
             cursors_[t*stride_ + 1].store(0);
@@ -312,100 +499,10 @@ public:
     template<class Body>
     void forChunks(const label n, const label chunk, const Body& body)
     {
-        const label nT = nTeamThreads();
-        if (nT == 1)
+        range r(*this, n, chunk);
+        for (label f = 0, e = 0; r.next(f, e);)
         {
-            for (label i = 0; i < n; ++i) body(i);
-            return;
-        }
-        if
-        (
-            nT > nCursors_ || !ownedScheduleOn
-         || std::uint64_t(n) > indexMask_
-        )
-        {
-            // A team larger than setThreads prepared (not in the solver),
-            // the comparison SPH_OWNED_SCHEDULE=0, or a loop too long for
-            // the cursors
-            #pragma omp for schedule(dynamic, sphChunk) nowait
-            for (label i = 0; i < n; ++i) body(i);
-            return;
-        }
-        const label t = threadNo();
-
-        // This loop's epoch (the thread's own count, relaxed: only this
-        // thread writes it)
-        std::atomic<std::uint64_t>& count = cursors_[t*stride_ + 1];
-        const std::uint64_t epoch =
-            (count.load(std::memory_order_relaxed) + 1) & epochMask_;
-        count.store(epoch, std::memory_order_relaxed);
-
-        // This thread's range, as schedule(static) gives it, unless
-        // another thread has started it for this loop already
-        label begin, end;
-        staticRange(n, nT, t, begin, end);
-        std::atomic<std::uint64_t>& own = cursors_[t*stride_];
-        std::uint64_t c = own.load(std::memory_order_acquire);
-        while (epochOf(c) != epoch)
-        {
-            if
-            (
-                own.compare_exchange_weak
-                (
-                    c, pack(epoch, begin, end), std::memory_order_acq_rel
-                )
-            )
-            {
-                c = pack(epoch, begin, end);
-            }
-        }
-
-        // The own range from the front
-        while (frontOf(c) < endOf(c))
-        {
-            const label f = frontOf(c);
-            const label f2 = f + chunk < endOf(c) ? f + chunk : endOf(c);
-            if
-            (
-                own.compare_exchange_weak
-                (
-                    c, pack(epoch, f2, endOf(c)), std::memory_order_acq_rel
-                )
-            )
-            {
-                for (label i = f; i < f2; ++i) body(i);
-                c = own.load(std::memory_order_acquire);
-            }
-        }
-
-        // Then the others' ranges from the back: a range whose owner has
-        // not started this loop is whole (the thief starts its cursor)
-        for (label s = 1; s < nT; ++s)
-        {
-            const label other = (t + s) % nT;
-            label oBegin, oEnd;
-            staticRange(n, nT, other, oBegin, oEnd);
-            std::atomic<std::uint64_t>& cur = cursors_[other*stride_];
-            std::uint64_t o = cur.load(std::memory_order_acquire);
-            for (;;)
-            {
-                const bool started = epochOf(o) == epoch;
-                const label f = started ? frontOf(o) : oBegin;
-                const label e = started ? endOf(o) : oEnd;
-                if (f >= e) break;
-                const label e2 = e - chunk > f ? e - chunk : f;
-                if
-                (
-                    cur.compare_exchange_weak
-                    (
-                        o, pack(epoch, f, e2), std::memory_order_acq_rel
-                    )
-                )
-                {
-                    for (label i = e2; i < e; ++i) body(i);
-                    o = cur.load(std::memory_order_acquire);
-                }
-            }
+            for (label i = f; i < e; ++i) body(i);
         }
     }
 };

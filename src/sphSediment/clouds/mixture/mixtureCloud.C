@@ -739,11 +739,12 @@ void Foam::SPH::mixtureCloud::updateClosures()
     label nOffPlane = 0;
 
     // Each thread on its own particles first (ownedSchedule, sphOpenMP.H:
-    // those of the step's element-wise loops and of the pair loop); the
-    // bodies forced inline (g++ otherwise calls each as a function per
-    // particle, its sums in memory)
+    // those of the step's element-wise loops and of the pair loop), in
+    // chunks [f, e); the loops' bodies here, their sums in registers
     const bool stressActive = stress_->active();
-    auto fluidClosures = [&](const label a) __attribute__((always_inline))
+    ownedSchedule::range fluidRange(owned_, nFluid_, sphChunk);
+    for (label f = 0, e = 0; fluidRange.next(f, e);)
+    for (label a = f; a < e; ++a)
     {
         if (!(x_[a].z() == zPlane && u_[a].z() == 0 && Us_[a].z() == 0))
         {
@@ -779,15 +780,15 @@ void Foam::SPH::mixtureCloud::updateClosures()
         }
         maxSound2 =
             max(maxSound2, fastWaveSpeedSqr(c0Sqr, csSqr, alpha, rho_[a]/rhoS));
-    };
-    forOwnedChunks(nFluid_, sphChunk, fluidClosures);
+    }
     teamBarrier();
 
     // Walls: water volume, extrapolated sediment state (the reduction of
     // nOffPlane below is this loop's closing barrier)
-    auto wallClosures = [&](const label j) __attribute__((always_inline))
+    ownedSchedule::range wallRange(owned_, n - nFluid_, sphChunk);
+    for (label f = 0, e = 0; wallRange.next(f, e);)
+    for (label w = nFluid_ + f; w < nFluid_ + e; ++w)
     {
-        const label w = nFluid_ + j;
         if (!(x_[w].z() == zPlane && uWall_[w].z() == 0)) ++nOffPlane;
         V_[w] = m_[w]/rho_[w];
 
@@ -827,8 +828,7 @@ void Foam::SPH::mixtureCloud::updateClosures()
             Ps_[w] = 0;
             Us_[w] = Zero;
         }
-    };
-    forOwnedChunks(n - nFluid_, sphChunk, wallClosures);
+    }
 
     // The 2D case in the x-y plane as its particles stand (the walls' u^s,
     // weighted means of the fluid's, have no z component either)
@@ -842,7 +842,9 @@ void Foam::SPH::mixtureCloud::updateClosures()
     // Sediment effective viscosity from the sediment shear rate
     if (stress_->active())
     {
-        auto fluidShear = [&](const label a) __attribute__((always_inline))
+        ownedSchedule::range shearRange(owned_, nFluid_, sphChunk);
+        for (label f = 0, e = 0; shearRange.next(f, e);)
+        for (label a = f; a < e; ++a)
         {
             // mixtureRates applies the contact stresses where grains touch
             const bool contact = alphaS_[a] >= stress_->alphaMinFriction();
@@ -894,14 +896,14 @@ void Foam::SPH::mixtureCloud::updateClosures()
                 dpackingdt_[a] = 0;
             }
             maxNu = max(maxNu, muS_[a]/(max(alphaS_[a], 0.1)*rhoS));
-        };
-        forOwnedChunks(nFluid_, sphChunk, fluidShear);
+        }
         teamBarrier();
 
         // (the closing reduction below is this loop's barrier)
-        auto wallShear = [&](const label j) __attribute__((always_inline))
+        ownedSchedule::range wallShearRange(owned_, n - nFluid_, sphChunk);
+        for (label f = 0, e = 0; wallShearRange.next(f, e);)
+        for (label w = nFluid_ + f; w < nFluid_ + e; ++w)
         {
-            const label w = nFluid_ + j;
             // The first wall pass's pairs, in its order
             scalar sumW = 0, sumMuW = 0;
             const label offset = start[w] - wallStart;
@@ -914,8 +916,7 @@ void Foam::SPH::mixtureCloud::updateClosures()
                 sumMuW += muS_[f]*Wwf;
             }
             muS_[w] = sumW > VSMALL ? sumMuW/sumW : 0;
-        };
-        forOwnedChunks(n - nFluid_, sphChunk, wallShear);
+        }
     }
 
     // The team's extremes and counts in one reduction (max and integer
@@ -1555,11 +1556,14 @@ void Foam::SPH::mixtureCloud::computeRates()
         stress_->active() ? stress_->alphaMinFriction() : GREAT;
     // Each thread on its own particles first (ownedSchedule); no barrier:
     // the walls' loop follows
-    auto rates = [&](const label a) __attribute__((always_inline))
+    ownedSchedule::range ratesRange(owned_, nFluid_, sphChunk);
+    for (label f = 0, e = 0; ratesRange.next(f, e);)
     {
-        mixtureRates(a, fast, alphaContact);
-    };
-    forOwnedChunks(nFluid_, sphChunk, rates);
+        for (label a = f; a < e; ++a)
+        {
+            mixtureRates(a, fast, alphaContact);
+        }
+    }
     countWaterTerms();
     if (dispersion_->active())
     {
