@@ -4,6 +4,7 @@
 
 #include "mixtureCloud.H"
 #include "greenAmptFront.H"
+#include "artificial.H"
 #include "sphDictionaryChecks.H"
 #include "addToRunTimeSelectionTable.H"
 
@@ -51,6 +52,13 @@ Foam::SPH::mixtureCloud::dilutedContactNames
 ({
     { dilutedContactType::none, "none" },
     { dilutedContactType::reaction, "reaction" },
+});
+
+const Foam::Enum<Foam::SPH::mixtureCloud::interfaceViscosityType>
+Foam::SPH::mixtureCloud::interfaceViscosityNames
+({
+    { interfaceViscosityType::viscosityModel, "viscosityModel" },
+    { interfaceViscosityType::laminar, "laminar" },
 });
 
 const Foam::Enum<Foam::SPH::mixtureCloud::sedimentFluxType>
@@ -142,6 +150,7 @@ Foam::SPH::mixtureCloud::mixtureCloud
     ),
     residualAlpha_(1e-6),
     suctionStress_(0),
+    laminarInterface_(false),
     clippedVolume_(0),
     maxSoundSpeed_(0),
     maxNuS_(0),
@@ -196,6 +205,7 @@ Foam::SPH::mixtureCloud::mixtureCloud
         residualAlpha_ =
             getBoundedOrDefault(dict, "residualAlpha", 1e-6, 0, 0.1, false, true);
         readSuctionStress();
+        readInterfaceViscosity();
 
         Info<< "    dragIntegration "
             << dragIntegrationNames[dragIntegration_] << nl
@@ -226,6 +236,55 @@ Foam::SPH::mixtureCloud::mixtureCloud
 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::SPH::mixtureCloud::readInterfaceViscosity()
+{
+    const word mode
+    (
+        dict_.getOrDefault<word>
+        (
+            "interfaceViscosity",
+            interfaceViscosityNames[interfaceViscosityType::viscosityModel]
+        )
+    );
+    if (!interfaceViscosityNames.found(mode))
+    {
+        FatalIOErrorInFunction(dict_)
+            << "interfaceViscosity " << mode << " in " << dict_.name()
+            << " is not a valid choice" << nl
+            << "    valid choices: " << interfaceViscosityNames.names() << nl
+            << exit(FatalIOError);
+    }
+    laminarInterface_ =
+        interfaceViscosityNames[mode] == interfaceViscosityType::laminar;
+    if (!laminarInterface_) return;
+
+    // Named where it would do nothing: an error, not a silent no-op
+    if (!stress_->active())
+    {
+        FatalIOErrorInFunction(dict_)
+            << "interfaceViscosity laminar in " << dict_.name()
+            << " acts across the grain skeleton's surface (alpha^s >="
+            << " alphaMinFriction), but sedimentStress is "
+            << stress_->type() << nl
+            << "    set interfaceViscosity viscosityModel, or a"
+            << " sedimentStress model" << nl << exit(FatalIOError);
+    }
+    if (viscosity_->type() != viscosityModels::artificial::typeName)
+    {
+        FatalIOErrorInFunction(dict_)
+            << "interfaceViscosity laminar in " << dict_.name()
+            << " replaces the artificial viscosity across the skeleton's"
+            << " surface, but viscosity is " << viscosity_->type()
+            << " (laminar on every pair already)" << nl
+            << "    set interfaceViscosity viscosityModel, or viscosity"
+            << " artificial" << nl << exit(FatalIOError);
+    }
+    Info<< "    interfaceViscosity laminar (nu " << water_->nu()
+        << " m^2/s across the skeleton's surface, alpha^s "
+        << stress_->alphaMinFriction() << ")" << nl;
+}
+
 
 void Foam::SPH::mixtureCloud::readSuctionStress()
 {
@@ -1157,6 +1216,25 @@ void Foam::SPH::mixtureCloud::mixtureRates
 }
 
 
+inline Foam::vector Foam::SPH::mixtureCloud::laminarForArtificial
+(
+    const sphPair& pair,
+    const scalar nu,
+    const scalar eta2
+) const
+{
+    // Morris's term (doc/model.md §3.4), the form of viscosityModels::Morris
+    const vector laminar =
+        (
+            pair.mB*4*nu*pair.r2*pair.F
+           /((pair.rhoA + pair.rhoB)*(pair.r2 + eta2))
+        )*pair.uab;
+    const viscosityModels::artificial& artificial =
+        static_cast<const viscosityModels::artificial&>(*viscosity_);
+    return laminar - artificial.acceleration(pair, eos_->c0());
+}
+
+
 template<bool Fast, bool Stress, bool Clear, bool Planar, bool Diluted>
 void Foam::SPH::mixtureCloud::mixtureRatesWith(const label a)
 {
@@ -1233,6 +1311,17 @@ void Foam::SPH::mixtureCloud::mixtureRatesWith(const label a)
     scalar shearDiagonal = 0;
     vector shearPull(Zero);
 
+    // interfaceViscosity laminar: a pair across the skeleton's surface
+    // (exactly one of a, b at alpha^s >= alphaMinFriction: the same test
+    // from either side, so the pair forces stay antisymmetric) takes
+    // Morris's term with the water's nu in place of the artificial one
+    const bool laminarInterface = laminarInterface_;
+    const scalar alphaSkeleton =
+        laminarInterface ? stress_->alphaMinFriction() : GREAT;
+    const bool skeletonA = alphaA >= alphaSkeleton;
+    const scalar nuWater = water_->nu();
+    vector interfaceViscous(Zero);
+
     // The sediment terms, in the water terms' pair loop (forced inline:
     // g++ otherwise calls it per pair through its closure, its sums kept
     // in memory; the same operations in the same order, bitwise equal)
@@ -1273,6 +1362,26 @@ void Foam::SPH::mixtureCloud::mixtureRatesWith(const label a)
                     wetLengthNext = wetLength_[b] + greenAmptCrossing(r, dp_);
                 }
             }
+        }
+
+        if
+        (
+            laminarInterface && !bIsWall
+         && (alphaS_[b] >= alphaSkeleton) != skeletonA
+        )
+        {
+            // (u_ab set again: the pair loop sets it for fluid neighbours,
+            // which the compiler cannot see)
+            sphPair fluidPair;
+            fluidPair.rab = pair.rab;
+            fluidPair.r2 = pair.r2;
+            fluidPair.F = pair.F;
+            fluidPair.uab = u_[a] - u_[b];
+            fluidPair.rhoA = pair.rhoA;
+            fluidPair.rhoB = pair.rhoB;
+            fluidPair.mB = pair.mB;
+            interfaceViscous +=
+                laminarForArtificial(fluidPair, nuWater, eta2);
         }
 
         const vector usB = bIsWall ? vector::zero : Us_[b];
@@ -1386,7 +1495,10 @@ void Foam::SPH::mixtureCloud::mixtureRatesWith(const label a)
         }
         wetLengthNext_[a] = wetLengthNext;
     }
-    const vector viscous = water.viscousFluid + water.viscousWall;
+    const vector viscous =
+        laminarInterface
+      ? water.viscousFluid + water.viscousWall + interfaceViscous
+      : water.viscousFluid + water.viscousWall;
 
     const scalar alphaF = 1 - alphaA;
 
@@ -1530,6 +1642,10 @@ void Foam::SPH::mixtureCloud::computeRates()
         (
             termName("turbulentDispersion", dispersion_->type()), nFluid_
         );
+    }
+    if (laminarInterface_)
+    {
+        countEvaluations(termName("interfaceViscosity", "laminar"), nFluid_);
     }
 
     wallRates();
@@ -1747,6 +1863,10 @@ Foam::wordList Foam::SPH::mixtureCloud::activeTerms() const
     if (dispersion_->active())
     {
         terms.append(termName("turbulentDispersion", dispersion_->type()));
+    }
+    if (laminarInterface_)
+    {
+        terms.append(termName("interfaceViscosity", "laminar"));
     }
     return terms;
 }

@@ -307,6 +307,13 @@ public:
     enum class poreWaterType { saturated, unsaturated };
     static const Enum<poreWaterType> poreWaterNames;
 
+    //- The water's viscous term across the skeleton's surface
+    //  (interfaceViscosity; doc/model.md §3.4): the viscosity model's on
+    //  every pair (the default), or the laminar (Morris, nu) one on the
+    //  pairs between a skeleton particle and one below alphaMinFriction
+    enum class interfaceViscosityType { viscosityModel, laminar };
+    static const Enum<interfaceViscosityType> interfaceViscosityNames;
+
 
 private:
 
@@ -340,6 +347,12 @@ private:
         //- poreWater unsaturated: the suction stress sigma_s [Pa] of the
         //  unsaturated particles' friction (0: none, the default)
         scalar suctionStress_;
+
+        //- interfaceViscosity laminar: the pairs across the skeleton's
+        //  surface take the water's laminar viscous term (Morris, nu; plus
+        //  the turbulence model's nu_t, which every pair has) in place of
+        //  the viscosity model's (doc/model.md §3.4)
+        bool laminarInterface_;
 
 
         // Sediment fields (allocated only with a sediment phase)
@@ -462,6 +475,18 @@ private:
         //- Read suctionStress (poreWater unsaturated only; FatalIOError
         //  if named otherwise, negative, or without a stress model)
         void readSuctionStress();
+
+        //- Read interfaceViscosity (at construction) and check it
+        void readInterfaceViscosity();
+
+        //- interfaceViscosity laminar: the Morris term of the pair with
+        //  the water's nu minus the artificial term the pair loop added
+        inline vector laminarForArtificial
+        (
+            const sphPair& pair,
+            const scalar nu,
+            const scalar eta2
+        ) const;
 
         //- poreWater unsaturated: the flag field unsaturated.<sediment>,
         //  the unsaturated particles' water at rho0 and p = 0
@@ -739,6 +764,9 @@ public:
 
         //- The suction stress sigma_s [Pa] (0 unless suctionStress named)
         scalar suctionStress() const noexcept { return suctionStress_; }
+
+        //- interfaceViscosity laminar is on
+        bool laminarInterface() const noexcept { return laminarInterface_; }
 
         //- The wetted length L (poreWater unsaturated; empty otherwise)
         const scalarField& wetLength() const noexcept { return wetLength_; }
