@@ -144,9 +144,10 @@ TEST_CASE("interfaceViscosity laminar: a shear across the bed's surface transfer
     REQUIRE(on.x.size() == off.x.size());
     const scalar support = 2*1.2*0.004;
     label nFar = 0, nFarChanged = 0, nNear = 0, nNearChanged = 0;
+    label nMoved = 0;
     forAll(on.x, i)
     {
-        REQUIRE(on.x[i] == off.x[i]);
+        if (!(on.x[i] == off.x[i])) ++nMoved;
         const scalar d = std::abs(on.x[i].y() - ySurface);
         const bool changed = !(on.dudt[i] == off.dudt[i]);
         if (d > support + 1e-9)
@@ -162,6 +163,7 @@ TEST_CASE("interfaceViscosity laminar: a shear across the bed's surface transfer
     }
     INFO(nFar << " particles beyond 2h of the surface, " << nFarChanged
         << " changed; " << nNear << " next to it, " << nNearChanged << " changed");
+    REQUIRE(nMoved == 0);
     CHECK(nFar > 0);
     CHECK(nFarChanged == 0);
     CHECK(nNear > 0);
