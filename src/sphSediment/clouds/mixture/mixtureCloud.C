@@ -1213,6 +1213,51 @@ void Foam::SPH::mixtureCloud::mixtureRates
     {
         mixtureRatesWith<false, false, false, false, false>(a);
     }
+    if (laminarInterface_)
+    {
+        addInterfaceViscosity(a);
+    }
+}
+
+
+void Foam::SPH::mixtureCloud::addInterfaceViscosity(const label a)
+{
+    // interfaceViscosity laminar: a pair across the skeleton's surface
+    // (exactly one of a, b at alpha^s >= alphaMinFriction: the same test
+    // from either side, so the pair forces stay antisymmetric) takes
+    // Morris's term with the water's nu in place of the artificial one
+    // that the pair loop (mixtureRatesWith) added to du^f_a/dt.  Its own
+    // loop over a's neighbours: the pair loop is left as it is without
+    // the option
+    const labelList& start = search_.neighbourStart();
+    const labelList& nbr = search_.neighbours();
+    const scalar r2Max = sqr(search_.radius());
+    const scalar eta2 = 0.01*h_*h_;
+    const scalar nu = water_->nu();
+    const scalar alphaSkeleton = stress_->alphaMinFriction();
+    const bool skeletonA = alphaS_[a] >= alphaSkeleton;
+
+    sphPair pair;
+    pair.rhoA = rho_[a];
+    vector correction(Zero);
+    for (label k = start[a]; k < start[a + 1]; ++k)
+    {
+        const label b = nbr[k];
+        if (b >= nFluid_ || (alphaS_[b] >= alphaSkeleton) == skeletonA)
+        {
+            continue;
+        }
+        pair.rab = x_[a] - x_[b];
+        pair.r2 = magSqr(pair.rab);
+        if (pair.r2 >= r2Max) continue;
+        pair.F = kernel_->F(sqrt(pair.r2));
+        pair.uab = u_[a] - u_[b];
+        pair.rhoB = rho_[b];
+        pair.mB = V_[b]*rho_[b];
+        correction += laminarForArtificial(pair, nu, eta2);
+    }
+    // as the pair loop's viscous sum: per unit mass of a's water
+    dudt_[a] += correction/(1 - alphaS_[a]);
 }
 
 
@@ -1311,17 +1356,6 @@ void Foam::SPH::mixtureCloud::mixtureRatesWith(const label a)
     scalar shearDiagonal = 0;
     vector shearPull(Zero);
 
-    // interfaceViscosity laminar: a pair across the skeleton's surface
-    // (exactly one of a, b at alpha^s >= alphaMinFriction: the same test
-    // from either side, so the pair forces stay antisymmetric) takes
-    // Morris's term with the water's nu in place of the artificial one
-    const bool laminarInterface = laminarInterface_;
-    const scalar alphaSkeleton =
-        laminarInterface ? stress_->alphaMinFriction() : GREAT;
-    const bool skeletonA = alphaA >= alphaSkeleton;
-    const scalar nuWater = water_->nu();
-    vector interfaceViscous(Zero);
-
     // The sediment terms, in the water terms' pair loop (forced inline:
     // g++ otherwise calls it per pair through its closure, its sums kept
     // in memory; the same operations in the same order, bitwise equal)
@@ -1362,26 +1396,6 @@ void Foam::SPH::mixtureCloud::mixtureRatesWith(const label a)
                     wetLengthNext = wetLength_[b] + greenAmptCrossing(r, dp_);
                 }
             }
-        }
-
-        if
-        (
-            laminarInterface && !bIsWall
-         && (alphaS_[b] >= alphaSkeleton) != skeletonA
-        )
-        {
-            // (u_ab set again: the pair loop sets it for fluid neighbours,
-            // which the compiler cannot see)
-            sphPair fluidPair;
-            fluidPair.rab = pair.rab;
-            fluidPair.r2 = pair.r2;
-            fluidPair.F = pair.F;
-            fluidPair.uab = u_[a] - u_[b];
-            fluidPair.rhoA = pair.rhoA;
-            fluidPair.rhoB = pair.rhoB;
-            fluidPair.mB = pair.mB;
-            interfaceViscous +=
-                laminarForArtificial(fluidPair, nuWater, eta2);
         }
 
         const vector usB = bIsWall ? vector::zero : Us_[b];
@@ -1495,10 +1509,7 @@ void Foam::SPH::mixtureCloud::mixtureRatesWith(const label a)
         }
         wetLengthNext_[a] = wetLengthNext;
     }
-    const vector viscous =
-        laminarInterface
-      ? water.viscousFluid + water.viscousWall + interfaceViscous
-      : water.viscousFluid + water.viscousWall;
+    const vector viscous = water.viscousFluid + water.viscousWall;
 
     const scalar alphaF = 1 - alphaA;
 

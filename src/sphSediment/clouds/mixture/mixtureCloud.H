@@ -479,6 +479,10 @@ private:
         //- Read interfaceViscosity (at construction) and check it
         void readInterfaceViscosity();
 
+        //- interfaceViscosity laminar: du^f_a/dt corrected on the pairs
+        //  across the skeleton's surface (after the pair loop)
+        void addInterfaceViscosity(const label a);
+
         //- interfaceViscosity laminar: the Morris term of the pair with
         //  the water's nu minus the artificial term the pair loop added
         inline vector laminarForArtificial
