@@ -494,3 +494,149 @@ TEST_CASE("dilatancy porePressure consolidation: a suction in a bed drains throu
     );
     CHECK(mag(r.sumPs - zero.sumPs) < 0.01*mag(p0)*r.nBed);
 }
+
+
+TEST_CASE("dilatancy swellingRatio: a suction that drains unloads the skeleton, which drains it at the swelling line's c_v", "[mixture][physics][dilatancy][consolidation][swelling]")
+{
+    // The bed and suction of the Terzaghi case above, with swellingRatio
+    // r: the suction p_e < 0 is an effective stress above the drained
+    // P^s, so the bed is loaded to sigma'_c = P^s - p_e at the start (its
+    // preconsolidation) and unloaded as it drains: on the swelling line,
+    // whose modulus is 1/r times the compaction curve's at the same
+    // sigma' (the curve is linear above the top row's load: one modulus
+    // at sigma' and at the drained packing).  Terzaghi's first mode then
+    // decays at pi^2 c_v/(4 h^2) with c_v 1/r times the drained case's,
+    // measured in the same bed without swellingRatio; sigma' stays below
+    // sigma'_c (unloading) in the whole bed.
+    struct result
+    {
+        scalar rate, cv, cvMin, cvMax;
+        label nBed, nUnloading;
+    };
+    const scalar dp = 0.004, alpha = 0.52, bedHeight = 0.04, p0 = -50;
+    auto runBed = [&](const word& name, const scalar ratio, const scalar tv2)
+    {
+        SPHtest::testCase tc("test/cases/sedimentBed", name);
+        tc.sphProperties().subDict("sediment").set("d", 3e-3);
+        tc.sphProperties().subDict("sediment").set("alphaMax", 0.64);
+        dictionary& stress = tc.sphProperties().subDict("sedimentStress");
+        stress.set("alphaMinFriction", 0.5);
+        stress.set("Fr", 1000.0);
+        stress.set("eta", 2.0);
+        stress.set("p", 5.0);
+        stress.set("maxStressWaveSpeed", 3.0);
+        dictionary d;
+        d.add("type", word("PailhaPouliquen"));
+        d.add("K", 1e-9);
+        d.add("porePressure", word("consolidation"));
+        if (ratio > 0)
+        {
+            d.add("swellingRatio", ratio);
+        }
+        tc.sphProperties().set("dilatancy", d);
+        tc.setField("alpha.sediment", [&](const point& c)
+        {
+            return c.y() < bedHeight ? alpha : 0.0;
+        });
+        tc.setField("alpha.water", [&](const point& c)
+        {
+            return c.y() < bedHeight ? 1 - alpha : 1.0;
+        });
+
+        autoPtr<SPH::sphCloud> cloudPtr = tc.makeCloud();
+        SPH::mixtureCloud& cloud =
+            dynamic_cast<SPH::mixtureCloud&>(cloudPtr.ref());
+        REQUIRE
+        (
+            cloud.preconsolidation().size()
+         == (ratio > 0 ? cloud.x().size() : 0)
+        );
+        scalar yTop = 0;
+        for (label i = 0; i < cloud.nFluid(); ++i)
+        {
+            if (cloud.alphaS()[i] >= 0.5)
+            {
+                cloud.poreExcessRef()[i] = p0;
+                yTop = max(yTop, cloud.x()[i].y());
+            }
+        }
+        // c_v over the bed after the first step; the mean p_e against t
+        DynamicList<scalar> t, pe;
+        result r{0, 0, GREAT, 0, 0, 0};
+        scalar sumCv = 0;
+        label nCv = 0;
+        tc.run(cloudPtr.ref(), tv2, [&](const SPH::sphCloud&)
+        {
+            scalar sum = 0;
+            label n = 0;
+            for (label i = 0; i < cloud.nFluid(); ++i)
+            {
+                if (cloud.alphaS()[i] < 0.5) continue;
+                sum += cloud.poreExcess()[i];
+                ++n;
+                if (t.size())
+                {
+                    const scalar cv = cloud.consolidationCoeff()[i];
+                    sumCv += cv;
+                    r.cvMin = min(r.cvMin, cv);
+                    r.cvMax = max(r.cvMax, cv);
+                    ++nCv;
+                }
+            }
+            t.append(tc.runTime().value());
+            pe.append(n ? sum/n : 0);
+        });
+        r.cv = nCv ? sumCv/nCv : 0;
+        for (label i = 0; i < cloud.nFluid(); ++i)
+        {
+            if (cloud.alphaS()[i] < 0.5) continue;
+            ++r.nBed;
+            if (ratio > 0)
+            {
+                const scalar sigma = cloud.Ps()[i] - cloud.poreExcess()[i];
+                if (sigma < cloud.preconsolidation()[i]) ++r.nUnloading;
+            }
+        }
+        // the decay rate of the mean p_e between T_v 0.3 and 0.8 of
+        // h = the first clear row (as above)
+        const scalar h = yTop + dp;
+        auto at = [&](const scalar time)
+        {
+            label k = 0;
+            while (k + 1 < t.size() && t[k] < time) ++k;
+            return pe[k];
+        };
+        const scalar t1 = 0.3*sqr(h)/r.cv, t2 = 0.8*sqr(h)/r.cv;
+        REQUIRE(t2 < tv2);
+        r.rate = std::log(at(t1)/at(t2))/(t2 - t1);
+        WARN
+        (
+            name << ": c_v " << r.cv << " (" << r.cvMin << " - " << r.cvMax
+         << ") m2/s, mean p_e " << at(t1) << " (t " << t1 << " s) -> "
+         << at(t2) << " (t " << t2 << " s): decay " << r.rate
+         << " 1/s against Terzaghi's " << sqr(constant::mathematical::pi)/4
+           *r.cv/sqr(h) << " (h " << h << "); unloading " << r.nUnloading
+         << " of " << r.nBed
+        );
+        return r;
+    };
+
+    const scalar ratio = 0.25;
+    // the drained case to T_v 1 at its c_v (~0.27 m2/s), the swelling one
+    // to T_v 1 at 1/r times it
+    const result drained = runBed("swellingDrained", 0, 0.0075);
+    const result swelling = runBed("swelling", ratio, 0.0075*ratio);
+
+    // c_v of the swelling line: 1/r times the drained modulus's (one
+    // modulus of the continued law), within the bed's spread
+    REQUIRE(drained.cv > 1e-3);
+    CHECK(swelling.cv == Approx(drained.cv/ratio).epsilon(0.05));
+    // Terzaghi's first mode at the swelling c_v: the rate 1/r times the
+    // drained one (a factor 4: a swelling modulus not applied fails)
+    CHECK(swelling.rate/drained.rate == Approx(1/ratio).epsilon(0.15));
+    CHECK(swelling.rate > 0);
+    // on the swelling line: the bed below its sigma'_c (without the
+    // preconsolidation's memory none would be; a few particles may be
+    // reloaded by the bed's acoustic noise)
+    CHECK(swelling.nUnloading >= 0.9*swelling.nBed);
+}

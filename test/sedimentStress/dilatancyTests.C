@@ -432,3 +432,140 @@ TEST_CASE("bad porePressure input stops with FatalIOError", "[sedimentStress][di
     CHECK(msgNone.find("porePressure consolidation") != std::string::npos);
     CHECK(msgNone.find("PailhaPouliquen") != std::string::npos);
 }
+
+
+TEST_CASE("dilatancy swellingRatio: the inverse of the compaction law; loading on the compaction curve, unloading and reloading on the swelling line", "[sedimentStress][dilatancy][consolidation][swelling]")
+{
+    // Critical-state soil mechanics (Roscoe & Burland 1968; Wood 1990,
+    // ch. 3-6): a skeleton loaded beyond the largest effective stress it
+    // has carried (sigma'_c) compacts on its compaction curve (lambda);
+    // unloaded and reloaded below sigma'_c it follows a swelling line
+    // kappa/lambda times as compliant, elastic (reversible).  Here the
+    // compaction curve is the stress model's law P_c (the stiff law of
+    // the dilatant tutorials, continued linearly above 10 m/s), and the
+    // swelling line's tangent 1/r times the curve's at the same sigma'.
+    // Integrating de = d sigma'/M_t along a load path, the packing must
+    // follow, analytically,
+    //   loading  sigma0 -> sigma1:  e = P_c^-1(sigma')
+    //   unloading sigma1 -> sigma2: e = e1 - r (P_c^-1(sigma1) - P_c^-1(sigma'))
+    //   reloading sigma2 -> sigma1: back to e1 exactly (a closed loop)
+    //   loading  sigma1 -> sigma3:  e = P_c^-1(sigma') again
+    const phases ph;
+    dictionary coeffs;
+    coeffs.add("alphaMinFriction", 0.5);
+    coeffs.add("Fr", 1000.0);
+    coeffs.add("eta", 2.0);
+    coeffs.add("p", 5.0);
+    coeffs.add("maxStressWaveSpeed", 10.0);
+    const scalar r = 0.2;
+    dictionary c;
+    c.add("porePressure", word("consolidation"));
+    c.add("swellingRatio", r);
+    const auto model = withDilatancy(ph, "muI", PailhaPouliquen(c), coeffs);
+    REQUIRE(model->dilatancy().swelling());
+    CHECK(model->dilatancy().swellingRatio() == r);
+
+    // the inverse, across the law and its linear continuation
+    CHECK(model->packingAtPressure(0, 0.55) == model->alphaMinFriction());
+    for (const scalar P : {1e-3, 0.5, 13.0, 480.0, 2.4e3, 5e4, 3e6})
+    {
+        for (const scalar guess : {0.5, 0.58, 0.63})
+        {
+            INFO("P " << P << " guess " << guess);
+            const scalar a = model->packingAtPressure(P, guess);
+            CHECK(model->pressure(a) == Approx(P).epsilon(1e-8));
+        }
+    }
+
+    // the load path, with sigma'_c carried as the cloud does (the largest
+    // effective stress after each step); drained packing e0 at sigma0, the
+    // effective stress set by the excess pore pressure pe = Ps - sigma'
+    const scalar sigma0 = 50, sigma1 = 2e3, sigma2 = 20, sigma3 = 4e3;
+    const scalar e0 = model->packingAtPressure(sigma0, 0.55);
+    const scalar Ps = sigma0;
+    scalar e = e0, sigma = sigma0, pc = 0;
+    auto walk = [&](const scalar target)
+    {
+        const label nSteps = 20000;
+        const scalar ratio = std::pow(target/sigma, 1.0/nSteps);
+        for (label k = 0; k < nSteps; ++k)
+        {
+            // midpoint rule in log sigma'
+            const scalar next = sigma*ratio;
+            const scalar mid = std::sqrt(sigma*next);
+            const scalar M =
+                model->consolidationModulus(e0, Ps, Ps - mid, pc);
+            e += (next - sigma)/M;
+            sigma = next;
+            pc = max(pc, sigma);
+        }
+    };
+    auto eCurve = [&](const scalar s) { return model->packingAtPressure(s, e0); };
+
+    walk(sigma1);
+    const scalar e1 = e;
+    INFO("loading: e " << e1 << " curve " << eCurve(sigma1));
+    CHECK(e1 == Approx(eCurve(sigma1)).epsilon(1e-6));
+
+    walk(sigma2);
+    const scalar e2 = e;
+    const scalar e2Swelling = e1 - r*(eCurve(sigma1) - eCurve(sigma2));
+    INFO("unloading: e " << e2 << " swelling line " << e2Swelling
+        << " compaction curve " << eCurve(sigma2));
+    CHECK(e2 == Approx(e2Swelling).epsilon(1e-6));
+    // distinguishable from unloading on the curve (factor 1/r in strain)
+    CHECK(mag(e1 - e2) < 0.5*mag(eCurve(sigma1) - eCurve(sigma2)));
+
+    walk(sigma1);
+    INFO("reloading to sigma'_c: e " << e << " against e1 " << e1);
+    CHECK(e == Approx(e1).epsilon(1e-6));
+    CHECK(pc == Approx(sigma1).epsilon(1e-9));
+
+    walk(sigma3);
+    INFO("beyond sigma'_c: e - e1 " << e - e1 << " curve "
+        << eCurve(sigma3) - eCurve(sigma1));
+    CHECK((e - e1) == Approx(eCurve(sigma3) - eCurve(sigma1)).epsilon(1e-4));
+
+    // without swellingRatio: the drained modulus, whatever p_e and sigma'_c
+    dictionary plain;
+    plain.add("porePressure", word("consolidation"));
+    const auto drained =
+        withDilatancy(ph, "muI", PailhaPouliquen(plain), coeffs);
+    CHECK_FALSE(drained->dilatancy().swelling());
+    for (const scalar pe : {-2e3, 0.0, 30.0})
+    {
+        CHECK
+        (
+            drained->consolidationModulus(e0, Ps, pe, 1e4)
+         == drained->pressureModulus(e0)
+        );
+    }
+}
+
+
+TEST_CASE("bad swellingRatio input stops with FatalIOError", "[sedimentStress][dilatancy][consolidation][swelling][selection]")
+{
+    const phases ph;
+    for (const scalar bad : {0.0, -0.2, 1.5})
+    {
+        dictionary c;
+        c.add("porePressure", word("consolidation"));
+        c.add("swellingRatio", bad);
+        const std::string msg =
+            ioErrorOf([&]{ withDilatancy(ph, "muI", PailhaPouliquen(c)); });
+        INFO(msg);
+        REQUIRE_FALSE(msg.empty());
+        CHECK(msg.find("swellingRatio") != std::string::npos);
+        CHECK(msg.find("(0, 1]") != std::string::npos);
+        CHECK(msg.find("dilatancy") != std::string::npos);  // the dictionary
+    }
+
+    dictionary contact;
+    contact.add("swellingRatio", 0.2);
+    const std::string msg =
+        ioErrorOf([&]{ withDilatancy(ph, "muI", PailhaPouliquen(contact)); });
+    INFO(msg);
+    REQUIRE_FALSE(msg.empty());
+    CHECK(msg.find("swellingRatio") != std::string::npos);
+    CHECK(msg.find("porePressure consolidation") != std::string::npos);
+}

@@ -351,6 +351,13 @@ void Foam::SPH::mixtureCloud::initialisePacking()
         poreExcess_.setSize(n, 0);
         dporeExcessdt_.setSize(n, 0);
         consolidationCoeff_.setSize(n, 0);
+        if (stress_->dilatancy().swelling())
+        {
+            // Normally consolidated at the start: sigma'_c is the first
+            // effective stress (advanceFields)
+            preconsolidation_.setSize(n, 0);
+            preconsolidation0_.setSize(n, 0);
+        }
     }
 }
 
@@ -762,7 +769,7 @@ void Foam::SPH::mixtureCloud::updateClosures()
                 alpha >= stress_->alphaMinFriction()
               ? dilatancyModel::consolidationCoefficient
                 (
-                    alpha, modulus, drag_->K(alpha, 0)
+                    alpha, consolidationModulus(a), drag_->K(alpha, 0)
                 )
               : 0;
             maxCv = max(maxCv, consolidationCoeff_[a]);
@@ -873,8 +880,7 @@ void Foam::SPH::mixtureCloud::updateClosures()
                     contact
                   ? dilatancyModel::undrainedPoreRate
                     (
-                        stress_->pressureModulus(contactPacking(a)),
-                        dpackingdt_[a]
+                        consolidationModulus(a), dpackingdt_[a]
                     )
                   + poreExcessDrainage(a)
                   : 0;
@@ -1616,6 +1622,10 @@ void Foam::SPH::mixtureCloud::reorderFluid(const labelList& newToOld)
         permuteFirst(dporeExcessdt_, newToOld);
         permuteFirst(consolidationCoeff_, newToOld);
     }
+    if (preconsolidation_.size())
+    {
+        permuteFirst(preconsolidation_, newToOld);
+    }
     if (wetting_.size())
     {
         permuteFirst(wetting_, newToOld);
@@ -1659,6 +1669,10 @@ void Foam::SPH::mixtureCloud::compactFluid(const boolList& keep)
             compactFirst(dporeExcessdt_, keep);
             compactFirst(consolidationCoeff_, keep);
         }
+        if (preconsolidation_.size())
+        {
+            compactFirst(preconsolidation_, keep);
+        }
         if (wetting_.size())
         {
             compactFirst(wetting_, keep);
@@ -1700,6 +1714,13 @@ void Foam::SPH::mixtureCloud::collectOutputFields
         f.scalars.insert
         (
             sediment_->fieldName("porePressureExcess"), &poreExcess_
+        );
+    }
+    if (preconsolidation_.size())
+    {
+        f.scalars.insert
+        (
+            sediment_->fieldName("preconsolidation"), &preconsolidation_
         );
     }
     if (wetting_.size())
@@ -1799,6 +1820,7 @@ Foam::label Foam::SPH::mixtureCloud::nSedimentFields() const
             packing_.size(), dpackingdt_.size(), packing0_.size(),
             poreExcess_.size(), dporeExcessdt_.size(), poreExcess0_.size(),
             consolidationCoeff_.size(),
+            preconsolidation_.size(), preconsolidation0_.size(),
             wetting_.size(), dwettingdt_.size(), wetting0_.size(),
             wetLength_.size(), wetLengthNext_.size()
         }
@@ -1828,6 +1850,10 @@ void Foam::SPH::mixtureCloud::storeOldState()
     if (poreExcess_.size())
     {
         poreExcess0_ = poreExcess_;
+    }
+    if (preconsolidation_.size())
+    {
+        preconsolidation0_ = preconsolidation_;
     }
     if (wetting_.size())
     {
@@ -1925,6 +1951,23 @@ void Foam::SPH::mixtureCloud::advanceFields(const scalar dt, const bool fromOld)
             poreExcess_[i] =
                 alphaS_[i] >= alphaContact
               ? min(startValue[i] + dt*dporeExcessdt_[i], Ps_[i])
+              : 0;
+        }
+    }
+
+    if (preconsolidation_.size())
+    {
+        // swellingRatio: the largest effective stress carried; a particle
+        // without contact network forgets it (normally consolidated when
+        // its grains touch again)
+        const scalarField& start =
+            fromOld ? preconsolidation0_ : preconsolidation_;
+        const scalar alphaContact = stress_->alphaMinFriction();
+        for (label i = 0; i < nFluid_; ++i)
+        {
+            preconsolidation_[i] =
+                alphaS_[i] >= alphaContact
+              ? max(start[i], Ps_[i] - poreExcess_[i])
               : 0;
         }
     }

@@ -374,6 +374,11 @@ private:
             scalarField consolidationCoeff_;
             scalar maxConsolidationCoeff_ = 0;
 
+            // swellingRatio only: the preconsolidation stress sigma'_c
+            // (the largest effective stress carried) and its start value
+            scalarField preconsolidation_;
+            scalarField preconsolidation0_;
+
             // poreWater unsaturated only: the wetting progress omega (1:
             // saturated), its rate and start value, the wetted length L
             // and the L a particle gets when it is wetted
@@ -444,6 +449,18 @@ private:
         //- porePressure consolidation: the drainage term of D p_e/Dt,
         //  div(c_v grad p_e) at fluid particle a (a neighbour pass)
         scalar poreExcessDrainage(const label a) const;
+
+        //- porePressure consolidation: dP_c/dalpha^s of particle a's
+        //  constrained modulus (sedimentStressModel::consolidationModulus)
+        scalar consolidationModulus(const label a) const
+        {
+            return
+                stress_->consolidationModulus
+                (
+                    contactPacking(a), Ps_[a], poreExcess_[a],
+                    preconsolidation_.size() ? preconsolidation_[a] : 0
+                );
+        }
 
         //- The normal stress the friction law of particle a acts on: P^s,
         //  or the effective P^s - p_e >= 0 with porePressure consolidation
@@ -699,6 +716,13 @@ public:
         //- Write access to p_e: an initial excess pore pressure (tests;
         //  a layer loaded faster than it drains)
         scalarField& poreExcessRef() noexcept { return poreExcess_; }
+
+        //- The preconsolidation stress sigma'_c of swellingRatio (empty
+        //  otherwise)
+        const scalarField& preconsolidation() const noexcept
+        {
+            return preconsolidation_;
+        }
 
         //- The consolidation coefficient c_v of the last closure
         //  evaluation (porePressure consolidation; empty otherwise)

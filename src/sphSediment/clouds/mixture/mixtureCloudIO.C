@@ -91,6 +91,23 @@ void Foam::SPH::mixtureCloud::readSedimentState()
             readStateField(name, poreExcess_);
             dporeExcessdt_.setSize(n, 0);
             consolidationCoeff_.setSize(n, 0);
+            if (stress_->dilatancy().swelling())
+            {
+                const word pcName(sediment_->fieldName("preconsolidation"));
+                if (!isFile(stateDir()/pcName))
+                {
+                    FatalErrorInFunction
+                        << "dilatancy swellingRatio needs the"
+                        << " preconsolidation stress of the restart state,"
+                        << " but " << stateDir()/pcName << " is missing (a"
+                        << " state written without swellingRatio)" << nl
+                        << "    restart from a state of a run with"
+                        << " swellingRatio, or start from the initial time"
+                        << nl << exit(FatalError);
+                }
+                readStateField(pcName, preconsolidation_);
+                preconsolidation0_ = preconsolidation_;
+            }
         }
     }
 
@@ -220,6 +237,10 @@ void Foam::SPH::mixtureCloud::restoreOldState()
     {
         poreExcess_ = poreExcess0_;
     }
+    if (preconsolidation_.size())
+    {
+        preconsolidation_ = preconsolidation0_;
+    }
     if (wetting_.size())
     {
         wetting_ = wetting0_;
@@ -284,6 +305,13 @@ void Foam::SPH::mixtureCloud::writeStateFields
         writeStateField
         (
             dir, sediment_->fieldName("porePressureExcess"), poreExcess_
+        );
+    }
+    if (preconsolidation_.size())
+    {
+        writeStateField
+        (
+            dir, sediment_->fieldName("preconsolidation"), preconsolidation_
         );
     }
     if (wetting_.size())

@@ -26,7 +26,7 @@ void Foam::SPH::mixtureCloud::particleFields(particleFieldRefs& f)
             &alphaS0_, &sedVol0_, &partialDensity_, &V_, &Ps_, &muS_,
             &beta_, &shearRate_, &packing_, &dpackingdt_, &packing0_,
             &poreExcess_, &dporeExcessdt_, &poreExcess0_,
-            &consolidationCoeff_,
+            &consolidationCoeff_, &preconsolidation_, &preconsolidation0_,
             &wetting_, &dwettingdt_, &wetting0_, &wetLength_, &wetLengthNext_
         }
     )

@@ -51,6 +51,18 @@ void Foam::SPH::mixtureCloud::correctShiftedFields
             poreExcess_[i] += dpe[i];
         }
     }
+    if (preconsolidation_.size())
+    {
+        // swellingRatio: sigma'_c, a property of the place like p_e
+        const scalarField dpc
+        (
+            shiftIncrements(preconsolidation_, dr, V, nOwned)
+        );
+        for (label i = 0; i < nOwned; ++i)
+        {
+            preconsolidation_[i] = max(preconsolidation_[i] + dpc[i], 0);
+        }
+    }
 
     const bool conservative = conservation_ == conservationType::conservative;
 

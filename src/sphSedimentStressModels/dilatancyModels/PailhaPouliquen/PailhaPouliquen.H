@@ -107,6 +107,11 @@ Usage
         porePressure contact;   // or consolidation: the volume change as
                                 // an excess pore pressure drained by
                                 // Darcy flow (dilatancyModel.H)
+        swellingRatio 0.2;      // optional, with consolidation: kappa/lambda
+                                // in (0, 1], the modulus of the effective
+                                // stress, 1/r stiffer below sigma'_c
+                                // (dilatancyModel.H); absent: the drained
+                                // modulus for loading and unloading
     }
     \endverbatim
     The initial alpha.<sediment> is the packing of the grains: alpha_0 is

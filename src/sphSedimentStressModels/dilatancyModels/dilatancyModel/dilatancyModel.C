@@ -33,8 +33,34 @@ Foam::SPH::dilatancyModel::dilatancyModel
 :
     dict_(dict),
     number_(number),
-    consolidation_(readPorePressure(dict) == porePressureType::consolidation)
+    consolidation_(readPorePressure(dict) == porePressureType::consolidation),
+    swellingRatio_(readSwellingRatio(dict, consolidation_))
 {}
+
+
+Foam::scalar Foam::SPH::dilatancyModel::readSwellingRatio
+(
+    const dictionary& dict,
+    const bool consolidation
+)
+{
+    if (!dict.found("swellingRatio"))
+    {
+        return 0;
+    }
+    if (!consolidation)
+    {
+        FatalIOErrorInFunction(dict)
+            << "swellingRatio in " << dict.name() << " needs porePressure"
+            << " consolidation (the modulus of the excess pore pressure),"
+            << " but porePressure is contact" << nl
+            << "    valid: porePressure consolidation; swellingRatio in"
+            << " (0, 1], or no swellingRatio" << nl
+            << exit(FatalIOError);
+    }
+    // kappa/lambda: the swelling line is never softer than the loading one
+    return getBounded(dict, "swellingRatio", 0, 1, false, true);
+}
 
 
 Foam::SPH::dilatancyModel::porePressureType
@@ -93,7 +119,12 @@ Foam::autoPtr<Foam::SPH::dilatancyModel> Foam::SPH::dilatancyModel::New
     if (model->active())
     {
         Info<< "    dilatancy " << modelType << ", porePressure "
-            << (model->consolidation() ? "consolidation" : "contact") << nl;
+            << (model->consolidation() ? "consolidation" : "contact");
+        if (model->swelling())
+        {
+            Info<< ", swellingRatio " << model->swellingRatio();
+        }
+        Info<< nl;
     }
     else if (model->consolidation())
     {

@@ -67,6 +67,29 @@ Description
     out of alpha^s); p_e does not act on the momentum (the total stress
     does not change, only its split); no cavitation bound on the suction.
 
+    Swelling stiffness (swellingRatio, opt-in, porePressure consolidation
+    only): without it M is the tangent of the compaction law at the
+    drained elastic packing, for loading and unloading alike.  With
+    swellingRatio r = kappa/lambda (the swelling index over the
+    compression index of critical-state soil mechanics: Roscoe & Burland
+    1968; Wood 1990, ch. 3-6; ~0.1-0.3, sands' unloading-reloading modulus
+    3-5 times the loading one) the modulus is that of the elastic rule of
+    Cam-clay: a function of the effective stress sigma' = P^s - p_e that
+    the grains carry, not of the drained packing, and stiffer below the
+    largest effective stress the particle's skeleton has carried (its
+    preconsolidation stress sigma'_c, output preconsolidation.<sediment>):
+        M = alpha^s P_c'(P_c^-1(sigma'))        sigma' >= sigma'_c (loading
+                                                 on the compaction curve),
+        M = alpha^s P_c'(P_c^-1(sigma'))/r      sigma' <  sigma'_c (swelling
+                                                 and reloading),
+    sigma'_c = max(sigma'_c, sigma') after each step, 0 where the grains do
+    not touch (a new contact network is normally consolidated), 0 at the
+    start (the bed at rest on its compaction curve).  For Cam-clay's
+    log-linear lines this is K = v p'/lambda and v p'/kappa; for the
+    compaction law of the stress model the ratio of the two tangents at
+    the same sigma' is kept at 1/r (the generalisation; a simplification
+    named).  A suction that drains unloads the skeleton: c_v rises by 1/r.
+
     The family is runtime-selected from the "dilatancy" entry of the sph
     dictionary; none (the default) is not active: nothing is allocated or
     evaluated.  A dilatancy model needs a friction coefficient of I or I_v
@@ -82,6 +105,9 @@ Usage
         K           4.09;
         alphaC      0.585;
         porePressure contact;           // or consolidation (see above)
+        swellingRatio 0.2;              // optional, consolidation only:
+                                        // kappa/lambda in (0, 1] (absent:
+                                        // the drained modulus, no swelling)
     }
     \endverbatim
 
@@ -131,12 +157,24 @@ protected:
         //  pressure source (Description)
         const bool consolidation_;
 
+        //- swellingRatio kappa/lambda (0: not given, the drained modulus)
+        const scalar swellingRatio_;
+
 
     // Protected Member Functions
 
         //- The porePressure entry (contact when absent; FatalIOError
         //  naming the keyword, the word and the valid ones otherwise)
         static porePressureType readPorePressure(const dictionary& dict);
+
+        //- The swellingRatio entry: 0 when absent; in (0, 1] and only with
+        //  porePressure consolidation (FatalIOError naming the keyword,
+        //  value and range otherwise)
+        static scalar readSwellingRatio
+        (
+            const dictionary& dict,
+            const bool consolidation
+        );
 
 
 public:
@@ -211,6 +249,36 @@ public:
         bool consolidation() const noexcept
         {
             return consolidation_;
+        }
+
+        //- swellingRatio given: the critical-state modulus (Description)
+        bool swelling() const noexcept
+        {
+            return swellingRatio_ > 0;
+        }
+
+        //- kappa/lambda (0: not given)
+        scalar swellingRatio() const noexcept
+        {
+            return swellingRatio_;
+        }
+
+        //- The modulus of the elastic rule at effective stress sigma'
+        //  (Description): the compaction curve's tangent loadingModulus
+        //  at sigma' while sigma' >= preconsolidation sigma'_c, that
+        //  over ratio r = kappa/lambda below it (swelling, reloading)
+        static scalar swellingModulus
+        (
+            const scalar loadingModulus,
+            const scalar sigma,
+            const scalar preconsolidation,
+            const scalar ratio
+        )
+        {
+            return
+                sigma < preconsolidation
+              ? loadingModulus/ratio
+              : loadingModulus;
         }
 
         //- The undrained rate of the excess pore pressure, -M |D|

@@ -326,6 +326,72 @@ Foam::scalar Foam::SPH::sedimentStressModel::compactionModulus
 }
 
 
+Foam::scalar Foam::SPH::sedimentStressModel::packingAtPressure
+(
+    const scalar P,
+    const scalar guess
+) const
+{
+    // pressure() is 0 at alphaMinFriction and rises monotonically above
+    // it (the law, its capped denominator and its linear continuation):
+    // Newton from guess inside a bracket that shrinks, bisection where
+    // the step leaves it
+    if (P <= 0)
+    {
+        return alphaMinFriction_;
+    }
+    scalar lo = alphaMinFriction_, hi = GREAT;
+    scalar a = max(guess, alphaMinFriction_ + SMALL);
+    for (label iter = 0; iter < 60; ++iter)
+    {
+        const scalar f = pressure(a) - P;
+        if (mag(f) <= 1e-10*P)
+        {
+            return a;
+        }
+        (f < 0 ? lo : hi) = a;
+        const scalar slope = pressureModulus(a);
+        scalar next = slope > 0 ? a - f/slope : 0.5*(lo + hi);
+        if (!(next > lo && next < hi))
+        {
+            next = hi < GREAT ? 0.5*(lo + hi) : 2*a - lo;
+        }
+        if (hi - lo < 1e-14)
+        {
+            return next;
+        }
+        a = next;
+    }
+    return a;
+}
+
+
+Foam::scalar Foam::SPH::sedimentStressModel::consolidationModulus
+(
+    const scalar e,
+    const scalar Ps,
+    const scalar pe,
+    const scalar pc
+) const
+{
+    if (!dilatancy_->swelling())
+    {
+        return pressureModulus(e);
+    }
+    // the compaction curve's tangent at the effective stress the grains
+    // carry, over kappa/lambda below the preconsolidation stress
+    const scalar sigma = max(Ps - pe, scalar(0));
+    return
+        dilatancyModel::swellingModulus
+        (
+            pressureModulus(packingAtPressure(sigma, e)),
+            sigma,
+            pc,
+            dilatancy_->swellingRatio()
+        );
+}
+
+
 Foam::scalar Foam::SPH::sedimentStressModel::JohnsonJacksonPressure
 (
     const scalar alphaS

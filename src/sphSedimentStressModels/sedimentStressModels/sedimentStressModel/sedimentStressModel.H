@@ -323,6 +323,24 @@ public:
             return compactionModulus(alphaS);
         }
 
+        //- The packing at which pressure() is P >= 0, near guess (the
+        //  inverse of the law, safeguarded Newton; alphaMinFriction at 0)
+        scalar packingAtPressure(const scalar P, const scalar guess) const;
+
+        //- porePressure consolidation: dP_c/dalpha^s of the skeleton's
+        //  constrained modulus M = alpha^s dP_c/dalpha^s, at the drained
+        //  elastic packing e (P^s = pressure(e)), excess pore pressure pe
+        //  and preconsolidation stress pc: pressureModulus(e) without
+        //  swellingRatio; with it the critical-state rule at the
+        //  effective stress (dilatancyModel.H)
+        scalar consolidationModulus
+        (
+            const scalar e,
+            const scalar Ps,
+            const scalar pe,
+            const scalar pc
+        ) const;
+
         //- Effective dynamic viscosity mu^s [Pa s] of tau^s = 2 mu^s D,
         //  at sediment fraction alphaS, normal stress Ps and shear rate
         //  magD = sqrt(2 D:D); capped
