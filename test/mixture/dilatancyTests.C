@@ -640,3 +640,63 @@ TEST_CASE("dilatancy swellingRatio: a suction that drains unloads the skeleton, 
     // reloaded by the bed's acoustic noise)
     CHECK(swelling.nUnloading >= 0.9*swelling.nBed);
 }
+
+
+TEST_CASE("dilatancy swellingRatio: a bed denser than the critical state starts overconsolidated, a looser one normally consolidated", "[mixture][dilatancy][consolidation][swelling]")
+{
+    // Been & Jefferies (1985): a sand denser than its critical state at
+    // the bed's stress is dry of critical, inside its yield surface: its
+    // preconsolidation stress is unbounded (GREAT), it loads on the
+    // swelling line; a looser one is on its compaction curve (sigma'_c 0,
+    // then its first effective stress).  alphaC 0.585: beds at 0.56 and 0.6
+    for (const scalar alpha : {0.56, 0.6})
+    {
+        SPHtest::testCase tc
+        (
+            "test/cases/sedimentBed", alpha > 0.585 ? "swellingDense" : "swellingLoose"
+        );
+        tc.sphProperties().subDict("sediment").set("alphaMax", 0.64);
+        dictionary& stress = tc.sphProperties().subDict("sedimentStress");
+        stress.set("alphaMinFriction", 0.5);
+        stress.set("Fr", 1000.0);
+        stress.set("eta", 2.0);
+        stress.set("p", 5.0);
+        dictionary d;
+        d.add("type", word("PailhaPouliquen"));
+        d.add("alphaC", 0.585);
+        d.add("porePressure", word("consolidation"));
+        d.add("swellingRatio", 0.2);
+        tc.sphProperties().set("dilatancy", d);
+        const scalar bedHeight = 0.04;
+        tc.setField("alpha.sediment", [&](const point& c)
+        {
+            return c.y() < bedHeight ? alpha : 0.0;
+        });
+        tc.setField("alpha.water", [&](const point& c)
+        {
+            return c.y() < bedHeight ? 1 - alpha : 1.0;
+        });
+        autoPtr<SPH::sphCloud> cloudPtr = tc.makeCloud();
+        const SPH::mixtureCloud& cloud =
+            dynamic_cast<const SPH::mixtureCloud&>(cloudPtr());
+        label nBed = 0, nOver = 0, nClearZero = 0, nClear = 0;
+        for (label i = 0; i < cloud.nFluid(); ++i)
+        {
+            if (cloud.packing()[i] > 0.5 + SMALL)
+            {
+                ++nBed;
+                if (cloud.preconsolidation()[i] >= GREAT) ++nOver;
+            }
+            else
+            {
+                ++nClear;
+                if (cloud.preconsolidation()[i] == 0) ++nClearZero;
+            }
+        }
+        INFO("alpha " << alpha << ": " << nOver << " of " << nBed
+            << " bed particles overconsolidated");
+        REQUIRE(nBed > 0);
+        CHECK(nOver == (alpha > 0.585 ? nBed : 0));
+        CHECK(nClearZero == nClear);
+    }
+}

@@ -353,10 +353,22 @@ void Foam::SPH::mixtureCloud::initialisePacking()
         consolidationCoeff_.setSize(n, 0);
         if (stress_->dilatancy().swelling())
         {
-            // Normally consolidated at the start: sigma'_c is the first
-            // effective stress (advanceFields)
+            // A skeleton looser than the critical state is normally
+            // consolidated at the start (sigma'_c: its first effective
+            // stress, advanceFields); a denser one is overconsolidated
+            // (dry of critical: Been & Jefferies 1985's state parameter
+            // < 0), inside its yield surface at the stresses of a bed:
+            // on the swelling line from the start (sigma'_c unbounded)
+            const scalar alphaCritical = stress_->dilatancy().alphaEq(0);
             preconsolidation_.setSize(n, 0);
-            preconsolidation0_.setSize(n, 0);
+            for (label i = 0; i < nFluid_; ++i)
+            {
+                if (packing_[i] > alphaCritical)
+                {
+                    preconsolidation_[i] = GREAT;
+                }
+            }
+            preconsolidation0_ = preconsolidation_;
         }
     }
 }

@@ -51,18 +51,8 @@ void Foam::SPH::mixtureCloud::correctShiftedFields
             poreExcess_[i] += dpe[i];
         }
     }
-    if (preconsolidation_.size())
-    {
-        // swellingRatio: sigma'_c, a property of the place like p_e
-        const scalarField dpc
-        (
-            shiftIncrements(preconsolidation_, dr, V, nOwned)
-        );
-        for (label i = 0; i < nOwned; ++i)
-        {
-            preconsolidation_[i] = max(preconsolidation_[i] + dpc[i], 0);
-        }
-    }
+    // swellingRatio: sigma'_c, a history of the particle's skeleton (GREAT
+    // where it started dense), is kept by the particle, not interpolated
 
     const bool conservative = conservation_ == conservationType::conservative;
 

@@ -83,8 +83,14 @@ Description
         M = alpha^s P_c'(P_c^-1(sigma'))/r      sigma' <  sigma'_c (swelling
                                                  and reloading),
     sigma'_c = max(sigma'_c, sigma') after each step, 0 where the grains do
-    not touch (a new contact network is normally consolidated), 0 at the
-    start (the bed at rest on its compaction curve).  For Cam-clay's
+    not touch (a new contact network is normally consolidated).  At the
+    start a skeleton looser than the critical state (alpha_0 <= alpha_eq(0)
+    = alphaC) is normally consolidated (sigma'_c = 0: on its compaction
+    curve at rest); a denser one is overconsolidated (dry of critical, the
+    state parameter of Been & Jefferies 1985 negative: a dense sand's
+    normal compression line lies at MPa, far above a bed's stresses), so
+    sigma'_c is unbounded: it loads and unloads on the swelling line.
+    sigma'_c stays with the particle under particle shifting.  For Cam-clay's
     log-linear lines this is K = v p'/lambda and v p'/kappa; for the
     compaction law of the stress model the ratio of the two tangents at
     the same sigma' is kept at 1/r (the generalisation; a simplification
