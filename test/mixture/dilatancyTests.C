@@ -700,3 +700,63 @@ TEST_CASE("dilatancy swellingRatio: a bed denser than the critical state starts 
         CHECK(nClearZero == nClear);
     }
 }
+
+
+TEST_CASE("dilatancy swellingRatio: the preconsolidation stress is restarted exactly; a state without it stops the run", "[mixture][dilatancy][consolidation][swelling][restart]")
+{
+    // A history variable (the largest effective stress carried) must come
+    // back from the state as it was written, not be re-initialised
+    auto withSwelling = [](SPHtest::testCase& tc, const bool swelling)
+    {
+        dictionary d;
+        d.add("type", word("PailhaPouliquen"));
+        d.add("porePressure", word("consolidation"));
+        if (swelling)
+        {
+            d.add("swellingRatio", 0.2);
+        }
+        tc.sphProperties().set("dilatancy", d);
+    };
+
+    SECTION("a state written with swellingRatio")
+    {
+        SPHtest::testCase tc("test/cases/sedimentBed", "swellingRestart");
+        withSwelling(tc, true);
+        autoPtr<SPH::sphCloud> first = tc.makeCloud();
+        tc.run(first.ref(), 0.004, [](const SPH::sphCloud&){});
+        first->writeState();
+        const SPH::mixtureCloud& a =
+            dynamic_cast<const SPH::mixtureCloud&>(first());
+        const scalarField pc(a.preconsolidation());
+        const scalarField pe(a.poreExcess());
+        // a history was made: sigma'_c > 0 in the bed
+        REQUIRE(max(pc) > 0);
+        first.clear();
+
+        autoPtr<SPH::sphCloud> second = tc.makeCloud();
+        REQUIRE(second->restarted());
+        const SPH::mixtureCloud& b =
+            dynamic_cast<const SPH::mixtureCloud&>(second());
+        REQUIRE(b.preconsolidation().size() == pc.size());
+        CHECK(max(mag(b.preconsolidation() - pc)) == 0);
+        CHECK(max(mag(b.poreExcess() - pe)) == 0);
+    }
+
+    SECTION("a state written without it")
+    {
+        SPHtest::testCase tc("test/cases/sedimentBed", "swellingRestartNone");
+        withSwelling(tc, false);
+        autoPtr<SPH::sphCloud> first = tc.makeCloud();
+        tc.run(first.ref(), 0.002, [](const SPH::sphCloud&){});
+        first->writeState();
+        first.clear();
+
+        withSwelling(tc, true);
+        const std::string msg = SPHtest::errorOf([&]{ tc.makeCloud(); });
+        INFO(msg);
+        REQUIRE_FALSE(msg.empty());
+        CHECK(msg.find("swellingRatio") != std::string::npos);
+        CHECK(msg.find("preconsolidation.sediment") != std::string::npos);
+        CHECK(msg.find("missing") != std::string::npos);
+    }
+}
