@@ -51,6 +51,8 @@ void Foam::SPH::mixtureCloud::correctShiftedFields
             poreExcess_[i] += dpe[i];
         }
     }
+    // swellingRatio: sigma'_c, a history of the particle's skeleton (GREAT
+    // where it started dense), is kept by the particle, not interpolated
 
     const bool conservative = conservation_ == conservationType::conservative;
 
