@@ -410,6 +410,25 @@ void Foam::SPH::mixtureCloud::initialisePacking()
         poreExcess_.setSize(n, 0);
         dporeExcessdt_.setSize(n, 0);
         consolidationCoeff_.setSize(n, 0);
+        if (stress_->dilatancy().swelling())
+        {
+            // A skeleton looser than the critical state is normally
+            // consolidated at the start (sigma'_c: its first effective
+            // stress, advanceFields); a denser one is overconsolidated
+            // (dry of critical: Been & Jefferies 1985's state parameter
+            // < 0), inside its yield surface at the stresses of a bed:
+            // on the swelling line from the start (sigma'_c unbounded)
+            const scalar alphaCritical = stress_->dilatancy().alphaEq(0);
+            preconsolidation_.setSize(n, 0);
+            for (label i = 0; i < nFluid_; ++i)
+            {
+                if (packing_[i] > alphaCritical)
+                {
+                    preconsolidation_[i] = GREAT;
+                }
+            }
+            preconsolidation0_ = preconsolidation_;
+        }
     }
 }
 
@@ -821,7 +840,7 @@ void Foam::SPH::mixtureCloud::updateClosures()
                 alpha >= stress_->alphaMinFriction()
               ? dilatancyModel::consolidationCoefficient
                 (
-                    alpha, modulus, drag_->K(alpha, 0)
+                    alpha, consolidationModulus(a), drag_->K(alpha, 0)
                 )
               : 0;
             maxCv = max(maxCv, consolidationCoeff_[a]);
@@ -932,8 +951,7 @@ void Foam::SPH::mixtureCloud::updateClosures()
                     contact
                   ? dilatancyModel::undrainedPoreRate
                     (
-                        stress_->pressureModulus(contactPacking(a)),
-                        dpackingdt_[a]
+                        consolidationModulus(a), dpackingdt_[a]
                     )
                   + poreExcessDrainage(a)
                   : 0;
@@ -1743,6 +1761,10 @@ void Foam::SPH::mixtureCloud::reorderFluid(const labelList& newToOld)
         permuteFirst(dporeExcessdt_, newToOld);
         permuteFirst(consolidationCoeff_, newToOld);
     }
+    if (preconsolidation_.size())
+    {
+        permuteFirst(preconsolidation_, newToOld);
+    }
     if (wetting_.size())
     {
         permuteFirst(wetting_, newToOld);
@@ -1786,6 +1808,10 @@ void Foam::SPH::mixtureCloud::compactFluid(const boolList& keep)
             compactFirst(dporeExcessdt_, keep);
             compactFirst(consolidationCoeff_, keep);
         }
+        if (preconsolidation_.size())
+        {
+            compactFirst(preconsolidation_, keep);
+        }
         if (wetting_.size())
         {
             compactFirst(wetting_, keep);
@@ -1827,6 +1853,13 @@ void Foam::SPH::mixtureCloud::collectOutputFields
         f.scalars.insert
         (
             sediment_->fieldName("porePressureExcess"), &poreExcess_
+        );
+    }
+    if (preconsolidation_.size())
+    {
+        f.scalars.insert
+        (
+            sediment_->fieldName("preconsolidation"), &preconsolidation_
         );
     }
     if (wetting_.size())
@@ -1930,6 +1963,7 @@ Foam::label Foam::SPH::mixtureCloud::nSedimentFields() const
             packing_.size(), dpackingdt_.size(), packing0_.size(),
             poreExcess_.size(), dporeExcessdt_.size(), poreExcess0_.size(),
             consolidationCoeff_.size(),
+            preconsolidation_.size(), preconsolidation0_.size(),
             wetting_.size(), dwettingdt_.size(), wetting0_.size(),
             wetLength_.size(), wetLengthNext_.size()
         }
@@ -1959,6 +1993,10 @@ void Foam::SPH::mixtureCloud::storeOldState()
     if (poreExcess_.size())
     {
         poreExcess0_ = poreExcess_;
+    }
+    if (preconsolidation_.size())
+    {
+        preconsolidation0_ = preconsolidation_;
     }
     if (wetting_.size())
     {
@@ -2056,6 +2094,23 @@ void Foam::SPH::mixtureCloud::advanceFields(const scalar dt, const bool fromOld)
             poreExcess_[i] =
                 alphaS_[i] >= alphaContact
               ? min(startValue[i] + dt*dporeExcessdt_[i], Ps_[i])
+              : 0;
+        }
+    }
+
+    if (preconsolidation_.size())
+    {
+        // swellingRatio: the largest effective stress carried; a particle
+        // without contact network forgets it (normally consolidated when
+        // its grains touch again)
+        const scalarField& start =
+            fromOld ? preconsolidation0_ : preconsolidation_;
+        const scalar alphaContact = stress_->alphaMinFriction();
+        for (label i = 0; i < nFluid_; ++i)
+        {
+            preconsolidation_[i] =
+                alphaS_[i] >= alphaContact
+              ? max(start[i], Ps_[i] - poreExcess_[i])
               : 0;
         }
     }
