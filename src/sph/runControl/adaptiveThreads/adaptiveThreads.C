@@ -5,6 +5,7 @@
 #include "adaptiveThreads.H"
 #include "sphDictionaryChecks.H"
 #include "IOstreams.H"
+#include <cstdio>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -18,6 +19,8 @@ Foam::SPH::adaptiveThreads::modeNames
 constexpr Foam::scalar Foam::SPH::adaptiveThreads::riseFactor;
 constexpr Foam::scalar Foam::SPH::adaptiveThreads::switchMargin;
 constexpr Foam::label Foam::SPH::adaptiveThreads::maxBackoff;
+constexpr Foam::scalar Foam::SPH::adaptiveThreads::abandonLoss;
+constexpr Foam::label Foam::SPH::adaptiveThreads::abandonSteps;
 
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
@@ -74,6 +77,23 @@ Foam::SPH::adaptiveThreads::settings readSettings(const Foam::dictionary& d)
     return s;
 }
 
+//- "1.23 s"
+Foam::string seconds(const Foam::scalar t)
+{
+    char buf[32];
+    std::snprintf(buf, sizeof(buf), "%.2f s", t);
+    return buf;
+}
+
+
+//- "4.1 %"
+Foam::string percent(const Foam::scalar f)
+{
+    char buf[32];
+    std::snprintf(buf, sizeof(buf), "%.1f %%", 100*f);
+    return buf;
+}
+
 } // End anonymous namespace
 
 
@@ -104,6 +124,9 @@ Foam::SPH::adaptiveThreads::adaptiveThreads
     interval_(1),
     nRecorded_(0),
     stepsAt_(nMax_, 0),
+    timeAt_(nMax_, scalar(0)),
+    probeSteps_(0),
+    probeTime_(0),
     nProbes_(0),
     nChanges_(0)
 {}
@@ -231,6 +254,12 @@ Foam::label Foam::SPH::adaptiveThreads::record(const scalar stepTime)
 {
     ++nRecorded_;
     ++stepsAt_[nThreads_ - 1];
+    timeAt_[nThreads_ - 1] += stepTime;
+    if (probing_)
+    {
+        ++probeSteps_;
+        probeTime_ += stepTime;
+    }
 
     if (!active())
     {
@@ -264,6 +293,17 @@ Foam::label Foam::SPH::adaptiveThreads::record(const scalar stepTime)
 }
 
 
+Foam::scalar Foam::SPH::adaptiveThreads::recordedTime() const
+{
+    scalar t = 0;
+    for (const scalar ti : timeAt_)
+    {
+        t += ti;
+    }
+    return t;
+}
+
+
 Foam::string Foam::SPH::adaptiveThreads::summary() const
 {
     string s = mode();
@@ -276,12 +316,18 @@ Foam::string Foam::SPH::adaptiveThreads::summary() const
     {
         if (stepsAt_[n - 1])
         {
-            s += ' ' + threadsName(n) + ' ' + Foam::name(stepsAt_[n - 1]) + ',';
+            s +=
+                ' ' + threadsName(n) + ' ' + Foam::name(stepsAt_[n - 1])
+              + " (" + seconds(timeAt_[n - 1]) + "),";
         }
     }
+    const scalar total = recordedTime();
     s +=
         ' ' + Foam::name(nChanges_) + " changes in "
-      + Foam::name(nProbes_) + " probes";
+      + Foam::name(nProbes_) + " probes ("
+      + Foam::name(probeSteps_) + " steps, " + seconds(probeTime_) + ": "
+      + percent(total > 0 ? probeTime_/total : 0)
+      + " of the steps' time)";
     return s;
 }
 

@@ -92,6 +92,7 @@ SourceFiles
 #include "dictionary.H"
 #include "Enum.H"
 #include "labelList.H"
+#include "scalarList.H"
 
 namespace Foam
 {
@@ -136,6 +137,13 @@ public:
 
         //- Largest interval between probes, in probeInterval
         static constexpr label maxBackoff = 8;
+
+        //- A probe is abandoned once it has lost more than abandonLoss
+        //  steps of the chosen count's time ...
+        static constexpr scalar abandonLoss = 2;
+
+        //- ... after at least abandonSteps measured steps
+        static constexpr label abandonSteps = 2;
 
 
 private:
@@ -188,6 +196,14 @@ private:
         //- Steps recorded, and steps run at each count (index count - 1)
         label nRecorded_;
         labelList stepsAt_;
+
+        //- Wall time [s] of the steps run at each count (index count - 1)
+        scalarList timeAt_;
+
+        //- Steps run during probes (their unmeasured first step included)
+        //  and their wall time [s]
+        label probeSteps_;
+        scalar probeTime_;
 
         label nProbes_;
         label nChanges_;
@@ -251,6 +267,16 @@ public:
 
         //- Steps recorded at n threads
         label stepsAt(const label n) const { return stepsAt_[n - 1]; }
+
+        //- Wall time [s] of the steps recorded at n threads
+        scalar timeAt(const label n) const { return timeAt_[n - 1]; }
+
+        //- Steps run during probes, and their wall time [s]
+        label probeSteps() const noexcept { return probeSteps_; }
+        scalar probeTime() const noexcept { return probeTime_; }
+
+        //- Wall time [s] of every recorded step
+        scalar recordedTime() const;
 
         label nProbes() const noexcept { return nProbes_; }
         label nChanges() const noexcept { return nChanges_; }
