@@ -789,6 +789,14 @@ void Foam::SPH::sphCloud::evolve(const scalar dt)
     const auto stepStart = std::chrono::steady_clock::now();
     const scalar commStart = commTime_;
 
+    // The count adaptiveThreads gives this step: at the first step its
+    // starting count (one below OMP_NUM_THREADS when adaptive), later the
+    // one adaptThreads applied after the step before
+    if (x_.size() >= ompMinParticles_ && threads_.nThreads() != maxThreads())
+    {
+        setMaxThreads(threads_.nThreads());
+    }
+
     // The state at the start of the step, restored if a check fails
     storeOldState();
     maxAcceleration0_ = maxAcceleration_;

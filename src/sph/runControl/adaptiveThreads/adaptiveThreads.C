@@ -109,10 +109,11 @@ Foam::SPH::adaptiveThreads::adaptiveThreads
     nMax_(max(nMax, 1)),
     mode_(mode),
     settings_(s),
-    nThreads_(nMax_),
-    chosen_(nMax_),
+    // Adaptive: one thread below the largest count first (Description)
+    nThreads_(mode_ == modeType::adaptive && nMax_ > 1 ? nMax_ - 1 : nMax_),
+    chosen_(nThreads_),
     probing_(false),
-    direction_(-1),
+    direction_(1),
     skip_(1),
     sum_(0),
     n_(0),
@@ -149,11 +150,9 @@ Foam::SPH::adaptiveThreads::adaptiveThreads
 
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
 
-bool Foam::SPH::adaptiveThreads::windowFull(const scalar fraction) const
+bool Foam::SPH::adaptiveThreads::windowFull() const
 {
-    return
-        n_ >= fraction*settings_.windowSteps
-     && sum_ >= fraction*settings_.windowTime;
+    return n_ >= settings_.windowSteps && sum_ >= settings_.windowTime;
 }
 
 
@@ -276,13 +275,16 @@ Foam::label Foam::SPH::adaptiveThreads::record(const scalar stepTime)
 
     if (probing_)
     {
-        if (windowFull())
-        {
-            endProbe(false);
-        }
-        else if (windowFull(0.25) && sum_ > 2*lastMean_*n_)
+        // A probe that has already lost more than abandonLoss steps of the
+        // chosen count's time cannot win its window back but by luck: its
+        // cost is bounded whatever its count's stalls (Description)
+        if (n_ >= abandonSteps && sum_ > (n_ + abandonLoss)*lastMean_)
         {
             endProbe(true);
+        }
+        else if (windowFull())
+        {
+            endProbe(false);
         }
     }
     else if (windowFull())

@@ -24,13 +24,18 @@ Description
       intermittent, and a median over the steps would hide them, while the
       mean is what adds up to the run's wall time; a window spans several
       of the operating system's time slices);
-    - the count starts at N = OMP_NUM_THREADS;
+    - the count starts one below N = OMP_NUM_THREADS (1 of 2 threads) and
+      the first probe goes up to N: a count whose barriers wait for a
+      descheduled thread is then tried for a few steps (the abandonment
+      below) instead of being the first window's count, a window before
+      any comparison; on an idle machine the start costs one window at
+      1/S of its speed (S: the speed-up of N over N - 1 threads);
     - after the first window, then after every probeInterval windows at the
       chosen count c, and at once when two windows in a row cost more
       than riseFactor (1.25) times the window c was chosen on (the
       machine got busier; the second is a baseline free of steps from
       before the change), one window runs at a neighbouring count (c - 1
-      or c + 1, in turn, within [1, N]): a probe;
+      or c + 1, in turn, c + 1 first, within [1, N]): a probe;
     - the probe's count is kept if its window's cost is below
       (1 - switchMargin) = 0.95 times that of the last window at c, else
       the run returns to c.  The margin is the hysteresis that stops two
@@ -38,12 +43,29 @@ Description
     - a probe that loses doubles the interval to the next one (up to
       maxBackoff (8) probeInterval): a settled choice costs little; a
       switch resets it to probeInterval;
-    - a probe is abandoned after a quarter of its window (steps and time)
-      when its steps already take twice the last window's at c (a count
-      that stalls badly costs little to try);
+    - a probe is abandoned as soon as, after at least abandonSteps (2)
+      measured steps, it has lost more than abandonLoss (2) steps of c's
+      time: its steps' total exceeds (n + 2) times the last window's mean
+      at c after n steps.  So a probe costs at most about 2 of c's steps
+      more than staying at c (and its unmeasured first step), whatever
+      its count's stalls: 3 steps in all for a count 10 times slower, 8
+      for one 1.3 times slower (a whole window before), while a probe that
+      wins, or loses by less than 2 steps over its window, runs its window
+      out.  A single stall of 3 times c's step among the first two is
+      within the loss (tests [threads]);
     - the first step after each change of count is not measured (the
       threads' start-up).
-    Each change of count is reported (Info) with the two windows' costs.
+    Each change of count is reported (Info) with the two windows' costs;
+    the summary gives the steps and wall seconds at each count and the
+    probes' steps, seconds and share of the steps' time.
+
+    Measured under the load of the other users of the 2-core machine
+    (about 2 cores busy with other processes: heavier than one competitor),
+    the dam break tutorial to 0.2 s (9223 steps) on OMP_NUM_THREADS=2
+    (doc/notes/busy.md): the probes' steps at 2 threads cost 4.2-4.7 ms,
+    about what a step costs on 1 thread then (3.8-4.7 ms), not ten times
+    more; before the start one below N and the loss bound (90fb830) the
+    probes were 216-225 steps, 2.3-2.6 % of the steps' time.
 
     The class only decides; the cloud applies the count between steps
     (sphCloud::evolve, omp_set_num_threads through sphOpenMP.H) and
@@ -211,9 +233,8 @@ private:
 
     // Private Member Functions
 
-        //- True once the window holds enough steps and time (the fraction
-        //  of a window: 1, or 1/4 for the abandonment test)
-        bool windowFull(const scalar fraction = 1) const;
+        //- True once the window holds enough steps and time
+        bool windowFull() const;
 
         void clearWindow();
 
