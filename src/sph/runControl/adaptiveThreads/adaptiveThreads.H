@@ -59,13 +59,18 @@ Description
     the summary gives the steps and wall seconds at each count and the
     probes' steps, seconds and share of the steps' time.
 
-    Measured under the load of the other users of the 2-core machine
-    (about 2 cores busy with other processes: heavier than one competitor),
-    the dam break tutorial to 0.2 s (9223 steps) on OMP_NUM_THREADS=2
-    (doc/notes/busy.md): the probes' steps at 2 threads cost 4.2-4.7 ms,
-    about what a step costs on 1 thread then (3.8-4.7 ms), not ten times
-    more; before the start one below N and the loss bound (90fb830) the
-    probes were 216-225 steps, 2.3-2.6 % of the steps' time.
+    Measured (doc/notes/busy.md), the dam break tutorial to 0.2 s (9223
+    steps) on OMP_NUM_THREADS=2 under the other users' load of the 2-core
+    machine (1.1-2.0 cores busy with other processes): a probe's step at
+    2 threads cost about what a 1-thread step cost then (4.2-4.7 ms
+    against 3.8-4.7 ms), not ten times more; the probes were 2.3-2.6 % of
+    the steps' time before this start and loss bound (216-225 steps),
+    1.7-2.5 % after (112-231 steps: the load moved, and one run ran 745
+    steps on 2 threads when they were faster).  Replayed with constant
+    step times (9223 steps, default settings), the run's time over that
+    of the better fixed count, before / after: 2 threads 10 times slower
+    3.1 / 1.2 %, 40 times 13.5 / 5.1 %, 1.08 times (one competitor at
+    b2d6b9b) 0.29 / 0.09 %, 1.27 times faster (idle) 1.05 / 0.34 %.
 
     The class only decides; the cloud applies the count between steps
     (sphCloud::evolve, omp_set_num_threads through sphOpenMP.H) and
@@ -102,6 +107,13 @@ Usage
         probeInterval   10;         // windows between probes, >= 1
     }
     \endverbatim
+    A run that must measure N threads at every step (a scaling benchmark)
+    sets threads fixed: adaptive runs its first window on N - 1.  The log
+    names each change ("Threads 1 -> 2 (adaptive, step 202): 2 threads
+    1.80 ms per step (112 steps), 1 thread 2.29 ms per step (88 steps)")
+    and the solver's summary where the steps ran ("threads adaptive: steps
+    at 2 threads 9107 (16.39 s), 1 thread 116 (0.27 s), 1 changes in 4
+    probes (140 steps, 0.27 s: 1.6 % of the steps' time)").
 
 SourceFiles
     adaptiveThreads.C
