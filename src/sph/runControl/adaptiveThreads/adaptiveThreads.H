@@ -24,13 +24,18 @@ Description
       intermittent, and a median over the steps would hide them, while the
       mean is what adds up to the run's wall time; a window spans several
       of the operating system's time slices);
-    - the count starts at N = OMP_NUM_THREADS;
+    - the count starts one below N = OMP_NUM_THREADS (1 of 2 threads) and
+      the first probe goes up to N: a count whose barriers wait for a
+      descheduled thread is then tried for a few steps (the abandonment
+      below) instead of being the first window's count, a window before
+      any comparison; on an idle machine the start costs one window at
+      1/S of its speed (S: the speed-up of N over N - 1 threads);
     - after the first window, then after every probeInterval windows at the
       chosen count c, and at once when two windows in a row cost more
       than riseFactor (1.25) times the window c was chosen on (the
       machine got busier; the second is a baseline free of steps from
       before the change), one window runs at a neighbouring count (c - 1
-      or c + 1, in turn, within [1, N]): a probe;
+      or c + 1, in turn, c + 1 first, within [1, N]): a probe;
     - the probe's count is kept if its window's cost is below
       (1 - switchMargin) = 0.95 times that of the last window at c, else
       the run returns to c.  The margin is the hysteresis that stops two
@@ -38,12 +43,34 @@ Description
     - a probe that loses doubles the interval to the next one (up to
       maxBackoff (8) probeInterval): a settled choice costs little; a
       switch resets it to probeInterval;
-    - a probe is abandoned after a quarter of its window (steps and time)
-      when its steps already take twice the last window's at c (a count
-      that stalls badly costs little to try);
+    - a probe is abandoned as soon as, after at least abandonSteps (2)
+      measured steps, it has lost more than abandonLoss (2) steps of c's
+      time: its steps' total exceeds (n + 2) times the last window's mean
+      at c after n steps.  So a probe costs at most about 2 of c's steps
+      more than staying at c (and its unmeasured first step), whatever
+      its count's stalls: 3 steps in all for a count 10 times slower, 8
+      for one 1.3 times slower (a whole window before), while a probe that
+      wins, or loses by less than 2 steps over its window, runs its window
+      out.  A single stall of 3 times c's step among the first two is
+      within the loss (tests [threads]);
     - the first step after each change of count is not measured (the
       threads' start-up).
-    Each change of count is reported (Info) with the two windows' costs.
+    Each change of count is reported (Info) with the two windows' costs;
+    the summary gives the steps and wall seconds at each count and the
+    probes' steps, seconds and share of the steps' time.
+
+    Measured (doc/notes/busy.md), the dam break tutorial to 0.2 s (9223
+    steps) on OMP_NUM_THREADS=2 under the other users' load of the 2-core
+    machine (1.1-2.0 cores busy with other processes): a probe's step at
+    2 threads cost about what a 1-thread step cost then (4.2-4.7 ms
+    against 3.8-4.7 ms), not ten times more; the probes were 2.3-2.6 % of
+    the steps' time before this start and loss bound (216-225 steps),
+    1.7-2.5 % after (112-231 steps: the load moved, and one run ran 745
+    steps on 2 threads when they were faster).  Replayed with constant
+    step times (9223 steps, default settings), the run's time over that
+    of the better fixed count, before / after: 2 threads 10 times slower
+    3.1 / 1.2 %, 40 times 13.5 / 5.1 %, 1.08 times (one competitor at
+    b2d6b9b) 0.29 / 0.09 %, 1.27 times faster (idle) 1.05 / 0.34 %.
 
     The class only decides; the cloud applies the count between steps
     (sphCloud::evolve, omp_set_num_threads through sphOpenMP.H) and
@@ -80,6 +107,13 @@ Usage
         probeInterval   10;         // windows between probes, >= 1
     }
     \endverbatim
+    A run that must measure N threads at every step (a scaling benchmark)
+    sets threads fixed: adaptive runs its first window on N - 1.  The log
+    names each change ("Threads 1 -> 2 (adaptive, step 202): 2 threads
+    1.80 ms per step (112 steps), 1 thread 2.29 ms per step (88 steps)")
+    and the solver's summary where the steps ran ("threads adaptive: steps
+    at 2 threads 9107 (16.39 s), 1 thread 116 (0.27 s), 1 changes in 4
+    probes (140 steps, 0.27 s: 1.6 % of the steps' time)").
 
 SourceFiles
     adaptiveThreads.C
@@ -92,6 +126,7 @@ SourceFiles
 #include "dictionary.H"
 #include "Enum.H"
 #include "labelList.H"
+#include "scalarList.H"
 
 namespace Foam
 {
@@ -136,6 +171,13 @@ public:
 
         //- Largest interval between probes, in probeInterval
         static constexpr label maxBackoff = 8;
+
+        //- A probe is abandoned once it has lost more than abandonLoss
+        //  steps of the chosen count's time ...
+        static constexpr scalar abandonLoss = 2;
+
+        //- ... after at least abandonSteps measured steps
+        static constexpr label abandonSteps = 2;
 
 
 private:
@@ -189,15 +231,22 @@ private:
         label nRecorded_;
         labelList stepsAt_;
 
+        //- Wall time [s] of the steps run at each count (index count - 1)
+        scalarList timeAt_;
+
+        //- Steps run during probes (their unmeasured first step included)
+        //  and their wall time [s]
+        label probeSteps_;
+        scalar probeTime_;
+
         label nProbes_;
         label nChanges_;
 
 
     // Private Member Functions
 
-        //- True once the window holds enough steps and time (the fraction
-        //  of a window: 1, or 1/4 for the abandonment test)
-        bool windowFull(const scalar fraction = 1) const;
+        //- True once the window holds enough steps and time
+        bool windowFull() const;
 
         void clearWindow();
 
@@ -251,6 +300,16 @@ public:
 
         //- Steps recorded at n threads
         label stepsAt(const label n) const { return stepsAt_[n - 1]; }
+
+        //- Wall time [s] of the steps recorded at n threads
+        scalar timeAt(const label n) const { return timeAt_[n - 1]; }
+
+        //- Steps run during probes, and their wall time [s]
+        label probeSteps() const noexcept { return probeSteps_; }
+        scalar probeTime() const noexcept { return probeTime_; }
+
+        //- Wall time [s] of every recorded step
+        scalar recordedTime() const;
 
         label nProbes() const noexcept { return nProbes_; }
         label nChanges() const noexcept { return nChanges_; }
