@@ -4,6 +4,7 @@
 
 #include "mixtureCloud.H"
 #include "greenAmptFront.H"
+#include "artificial.H"
 #include "sphDictionaryChecks.H"
 #include "addToRunTimeSelectionTable.H"
 
@@ -51,6 +52,13 @@ Foam::SPH::mixtureCloud::dilutedContactNames
 ({
     { dilutedContactType::none, "none" },
     { dilutedContactType::reaction, "reaction" },
+});
+
+const Foam::Enum<Foam::SPH::mixtureCloud::interfaceViscosityType>
+Foam::SPH::mixtureCloud::interfaceViscosityNames
+({
+    { interfaceViscosityType::viscosityModel, "viscosityModel" },
+    { interfaceViscosityType::laminar, "laminar" },
 });
 
 const Foam::Enum<Foam::SPH::mixtureCloud::sedimentFluxType>
@@ -142,6 +150,7 @@ Foam::SPH::mixtureCloud::mixtureCloud
     ),
     residualAlpha_(1e-6),
     suctionStress_(0),
+    laminarInterface_(false),
     clippedVolume_(0),
     maxSoundSpeed_(0),
     maxNuS_(0),
@@ -196,6 +205,7 @@ Foam::SPH::mixtureCloud::mixtureCloud
         residualAlpha_ =
             getBoundedOrDefault(dict, "residualAlpha", 1e-6, 0, 0.1, false, true);
         readSuctionStress();
+        readInterfaceViscosity();
 
         Info<< "    dragIntegration "
             << dragIntegrationNames[dragIntegration_] << nl
@@ -226,6 +236,55 @@ Foam::SPH::mixtureCloud::mixtureCloud
 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::SPH::mixtureCloud::readInterfaceViscosity()
+{
+    const word mode
+    (
+        dict_.getOrDefault<word>
+        (
+            "interfaceViscosity",
+            interfaceViscosityNames[interfaceViscosityType::viscosityModel]
+        )
+    );
+    if (!interfaceViscosityNames.found(mode))
+    {
+        FatalIOErrorInFunction(dict_)
+            << "interfaceViscosity " << mode << " in " << dict_.name()
+            << " is not a valid choice" << nl
+            << "    valid choices: " << interfaceViscosityNames.names() << nl
+            << exit(FatalIOError);
+    }
+    laminarInterface_ =
+        interfaceViscosityNames[mode] == interfaceViscosityType::laminar;
+    if (!laminarInterface_) return;
+
+    // Named where it would do nothing: an error, not a silent no-op
+    if (!stress_->active())
+    {
+        FatalIOErrorInFunction(dict_)
+            << "interfaceViscosity laminar in " << dict_.name()
+            << " acts across the grain skeleton's surface (alpha^s >="
+            << " alphaMinFriction), but sedimentStress is "
+            << stress_->type() << nl
+            << "    set interfaceViscosity viscosityModel, or a"
+            << " sedimentStress model" << nl << exit(FatalIOError);
+    }
+    if (viscosity_->type() != viscosityModels::artificial::typeName)
+    {
+        FatalIOErrorInFunction(dict_)
+            << "interfaceViscosity laminar in " << dict_.name()
+            << " replaces the artificial viscosity across the skeleton's"
+            << " surface, but viscosity is " << viscosity_->type()
+            << " (laminar on every pair already)" << nl
+            << "    set interfaceViscosity viscosityModel, or viscosity"
+            << " artificial" << nl << exit(FatalIOError);
+    }
+    Info<< "    interfaceViscosity laminar (nu " << water_->nu()
+        << " m^2/s across the skeleton's surface, alpha^s "
+        << stress_->alphaMinFriction() << ")" << nl;
+}
+
 
 void Foam::SPH::mixtureCloud::readSuctionStress()
 {
@@ -351,6 +410,25 @@ void Foam::SPH::mixtureCloud::initialisePacking()
         poreExcess_.setSize(n, 0);
         dporeExcessdt_.setSize(n, 0);
         consolidationCoeff_.setSize(n, 0);
+        if (stress_->dilatancy().swelling())
+        {
+            // A skeleton looser than the critical state is normally
+            // consolidated at the start (sigma'_c: its first effective
+            // stress, advanceFields); a denser one is overconsolidated
+            // (dry of critical: Been & Jefferies 1985's state parameter
+            // < 0), inside its yield surface at the stresses of a bed:
+            // on the swelling line from the start (sigma'_c unbounded)
+            const scalar alphaCritical = stress_->dilatancy().alphaEq(0);
+            preconsolidation_.setSize(n, 0);
+            for (label i = 0; i < nFluid_; ++i)
+            {
+                if (packing_[i] > alphaCritical)
+                {
+                    preconsolidation_[i] = GREAT;
+                }
+            }
+            preconsolidation0_ = preconsolidation_;
+        }
     }
 }
 
@@ -773,7 +851,7 @@ void Foam::SPH::mixtureCloud::updateClosures()
                 alpha >= stress_->alphaMinFriction()
               ? dilatancyModel::consolidationCoefficient
                 (
-                    alpha, modulus, drag_->K(alpha, 0)
+                    alpha, consolidationModulus(a), drag_->K(alpha, 0)
                 )
               : 0;
             maxCv = max(maxCv, consolidationCoeff_[a]);
@@ -888,8 +966,7 @@ void Foam::SPH::mixtureCloud::updateClosures()
                     contact
                   ? dilatancyModel::undrainedPoreRate
                     (
-                        stress_->pressureModulus(contactPacking(a)),
-                        dpackingdt_[a]
+                        consolidationModulus(a), dpackingdt_[a]
                     )
                   + poreExcessDrainage(a)
                   : 0;
@@ -1189,6 +1266,70 @@ void Foam::SPH::mixtureCloud::mixtureRates
     {
         mixtureRatesWith<false, false, false, false, false>(a);
     }
+    if (laminarInterface_)
+    {
+        addInterfaceViscosity(a);
+    }
+}
+
+
+void Foam::SPH::mixtureCloud::addInterfaceViscosity(const label a)
+{
+    // interfaceViscosity laminar: a pair across the skeleton's surface
+    // (exactly one of a, b at alpha^s >= alphaMinFriction: the same test
+    // from either side, so the pair forces stay antisymmetric) takes
+    // Morris's term with the water's nu in place of the artificial one
+    // that the pair loop (mixtureRatesWith) added to du^f_a/dt.  Its own
+    // loop over a's neighbours: the pair loop is left as it is without
+    // the option
+    const labelList& start = search_.neighbourStart();
+    const labelList& nbr = search_.neighbours();
+    const scalar r2Max = sqr(search_.radius());
+    const scalar eta2 = 0.01*h_*h_;
+    const scalar nu = water_->nu();
+    const scalar alphaSkeleton = stress_->alphaMinFriction();
+    const bool skeletonA = alphaS_[a] >= alphaSkeleton;
+
+    sphPair pair;
+    pair.rhoA = rho_[a];
+    vector correction(Zero);
+    for (label k = start[a]; k < start[a + 1]; ++k)
+    {
+        const label b = nbr[k];
+        if (b >= nFluid_ || (alphaS_[b] >= alphaSkeleton) == skeletonA)
+        {
+            continue;
+        }
+        pair.rab = x_[a] - x_[b];
+        pair.r2 = magSqr(pair.rab);
+        if (pair.r2 >= r2Max) continue;
+        pair.F = kernel_->F(sqrt(pair.r2));
+        pair.uab = u_[a] - u_[b];
+        pair.rhoB = rho_[b];
+        pair.mB = V_[b]*rho_[b];
+        correction += laminarForArtificial(pair, nu, eta2);
+    }
+    // as the pair loop's viscous sum: per unit mass of a's water
+    dudt_[a] += correction/(1 - alphaS_[a]);
+}
+
+
+inline Foam::vector Foam::SPH::mixtureCloud::laminarForArtificial
+(
+    const sphPair& pair,
+    const scalar nu,
+    const scalar eta2
+) const
+{
+    // Morris's term (doc/model.md §3.4), the form of viscosityModels::Morris
+    const vector laminar =
+        (
+            pair.mB*4*nu*pair.r2*pair.F
+           /((pair.rhoA + pair.rhoB)*(pair.r2 + eta2))
+        )*pair.uab;
+    const viscosityModels::artificial& artificial =
+        static_cast<const viscosityModels::artificial&>(*viscosity_);
+    return laminar - artificial.acceleration(pair, eos_->c0());
 }
 
 
@@ -1572,6 +1713,10 @@ void Foam::SPH::mixtureCloud::computeRates()
             termName("turbulentDispersion", dispersion_->type()), nFluid_
         );
     }
+    if (laminarInterface_)
+    {
+        countEvaluations(termName("interfaceViscosity", "laminar"), nFluid_);
+    }
 
     wallRates();
 }
@@ -1657,6 +1802,10 @@ void Foam::SPH::mixtureCloud::reorderFluid(const labelList& newToOld)
         permuteFirst(dporeExcessdt_, newToOld);
         permuteFirst(consolidationCoeff_, newToOld);
     }
+    if (preconsolidation_.size())
+    {
+        permuteFirst(preconsolidation_, newToOld);
+    }
     if (wetting_.size())
     {
         permuteFirst(wetting_, newToOld);
@@ -1700,6 +1849,10 @@ void Foam::SPH::mixtureCloud::compactFluid(const boolList& keep)
             compactFirst(dporeExcessdt_, keep);
             compactFirst(consolidationCoeff_, keep);
         }
+        if (preconsolidation_.size())
+        {
+            compactFirst(preconsolidation_, keep);
+        }
         if (wetting_.size())
         {
             compactFirst(wetting_, keep);
@@ -1741,6 +1894,13 @@ void Foam::SPH::mixtureCloud::collectOutputFields
         f.scalars.insert
         (
             sediment_->fieldName("porePressureExcess"), &poreExcess_
+        );
+    }
+    if (preconsolidation_.size())
+    {
+        f.scalars.insert
+        (
+            sediment_->fieldName("preconsolidation"), &preconsolidation_
         );
     }
     if (wetting_.size())
@@ -1788,6 +1948,10 @@ Foam::wordList Foam::SPH::mixtureCloud::activeTerms() const
     if (dispersion_->active())
     {
         terms.append(termName("turbulentDispersion", dispersion_->type()));
+    }
+    if (laminarInterface_)
+    {
+        terms.append(termName("interfaceViscosity", "laminar"));
     }
     return terms;
 }
@@ -1840,6 +2004,7 @@ Foam::label Foam::SPH::mixtureCloud::nSedimentFields() const
             packing_.size(), dpackingdt_.size(), packing0_.size(),
             poreExcess_.size(), dporeExcessdt_.size(), poreExcess0_.size(),
             consolidationCoeff_.size(),
+            preconsolidation_.size(), preconsolidation0_.size(),
             wetting_.size(), dwettingdt_.size(), wetting0_.size(),
             wetLength_.size(), wetLengthNext_.size()
         }
@@ -1880,6 +2045,10 @@ void Foam::SPH::mixtureCloud::storeOldState()
         if (sedVol_.size()) sedVol0_.setSize(sedVol_.size());
         if (packing_.size()) packing0_.setSize(packing_.size());
         if (poreExcess_.size()) poreExcess0_.setSize(poreExcess_.size());
+        if (preconsolidation_.size())
+        {
+            preconsolidation0_.setSize(preconsolidation_.size());
+        }
         if (wetting_.size()) wetting0_.setSize(wetting_.size());
     }
     singlePhaseCloud::storeOldState();
@@ -1900,6 +2069,10 @@ void Foam::SPH::mixtureCloud::storeOldFields()
     if (sedVol_.size()) copyShared(sedVol_, sedVol0_);
     if (packing_.size()) copyShared(packing_, packing0_);
     if (poreExcess_.size()) copyShared(poreExcess_, poreExcess0_);
+    if (preconsolidation_.size())
+    {
+        copyShared(preconsolidation_, preconsolidation0_);
+    }
     if (wetting_.size()) copyShared(wetting_, wetting0_);
 }
 
@@ -2045,6 +2218,24 @@ void Foam::SPH::mixtureCloud::advanceFieldsShared
             poreExcess_[i] =
                 alphaS_[i] >= alphaContact
               ? min(startValue[i] + dt*dporeExcessdt_[i], Ps_[i])
+              : 0;
+        }
+    }
+
+    if (preconsolidation_.size())
+    {
+        // swellingRatio: the largest effective stress carried; a particle
+        // without contact network forgets it (normally consolidated when
+        // its grains touch again)
+        const scalarField& start =
+            fromOld ? preconsolidation0_ : preconsolidation_;
+        const scalar alphaContact = stress_->alphaMinFriction();
+        #pragma omp for schedule(static) nowait
+        for (label i = 0; i < nFluid_; ++i)
+        {
+            preconsolidation_[i] =
+                alphaS_[i] >= alphaContact
+              ? max(start[i], Ps_[i] - poreExcess_[i])
               : 0;
         }
     }

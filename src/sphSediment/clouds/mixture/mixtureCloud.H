@@ -307,6 +307,13 @@ public:
     enum class poreWaterType { saturated, unsaturated };
     static const Enum<poreWaterType> poreWaterNames;
 
+    //- The water's viscous term across the skeleton's surface
+    //  (interfaceViscosity; doc/model.md §3.4): the viscosity model's on
+    //  every pair (the default), or the laminar (Morris, nu) one on the
+    //  pairs between a skeleton particle and one below alphaMinFriction
+    enum class interfaceViscosityType { viscosityModel, laminar };
+    static const Enum<interfaceViscosityType> interfaceViscosityNames;
+
 
 private:
 
@@ -341,6 +348,12 @@ private:
         //  unsaturated particles' friction (0: none, the default)
         scalar suctionStress_;
 
+        //- interfaceViscosity laminar: the pairs across the skeleton's
+        //  surface take the water's laminar viscous term (Morris, nu; plus
+        //  the turbulence model's nu_t, which every pair has) in place of
+        //  the viscosity model's (doc/model.md §3.4)
+        bool laminarInterface_;
+
 
         // Sediment fields (allocated only with a sediment phase)
 
@@ -373,6 +386,11 @@ private:
             scalarField poreExcess0_;
             scalarField consolidationCoeff_;
             scalar maxConsolidationCoeff_ = 0;
+
+            // swellingRatio only: the preconsolidation stress sigma'_c
+            // (the largest effective stress carried) and its start value
+            scalarField preconsolidation_;
+            scalarField preconsolidation0_;
 
             // poreWater unsaturated only: the wetting progress omega (1:
             // saturated), its rate and start value, the wetted length L
@@ -463,6 +481,18 @@ private:
         //  div(c_v grad p_e) at fluid particle a (a neighbour pass)
         scalar poreExcessDrainage(const label a) const;
 
+        //- porePressure consolidation: dP_c/dalpha^s of particle a's
+        //  constrained modulus (sedimentStressModel::consolidationModulus)
+        scalar consolidationModulus(const label a) const
+        {
+            return
+                stress_->consolidationModulus
+                (
+                    contactPacking(a), Ps_[a], poreExcess_[a],
+                    preconsolidation_.size() ? preconsolidation_[a] : 0
+                );
+        }
+
         //- The normal stress the friction law of particle a acts on: P^s,
         //  or the effective P^s - p_e >= 0 with porePressure consolidation
         scalar frictionPressure(const label a) const
@@ -480,6 +510,22 @@ private:
         //- Read suctionStress (poreWater unsaturated only; FatalIOError
         //  if named otherwise, negative, or without a stress model)
         void readSuctionStress();
+
+        //- Read interfaceViscosity (at construction) and check it
+        void readInterfaceViscosity();
+
+        //- interfaceViscosity laminar: du^f_a/dt corrected on the pairs
+        //  across the skeleton's surface (after the pair loop)
+        void addInterfaceViscosity(const label a);
+
+        //- interfaceViscosity laminar: the Morris term of the pair with
+        //  the water's nu minus the artificial term the pair loop added
+        inline vector laminarForArtificial
+        (
+            const sphPair& pair,
+            const scalar nu,
+            const scalar eta2
+        ) const;
 
         //- poreWater unsaturated: the flag field unsaturated.<sediment>,
         //  the unsaturated particles' water at rho0 and p = 0
@@ -723,6 +769,13 @@ public:
         //  a layer loaded faster than it drains)
         scalarField& poreExcessRef() noexcept { return poreExcess_; }
 
+        //- The preconsolidation stress sigma'_c of swellingRatio (empty
+        //  otherwise)
+        const scalarField& preconsolidation() const noexcept
+        {
+            return preconsolidation_;
+        }
+
         //- The consolidation coefficient c_v of the last closure
         //  evaluation (porePressure consolidation; empty otherwise)
         const scalarField& consolidationCoeff() const noexcept
@@ -762,6 +815,9 @@ public:
 
         //- The suction stress sigma_s [Pa] (0 unless suctionStress named)
         scalar suctionStress() const noexcept { return suctionStress_; }
+
+        //- interfaceViscosity laminar is on
+        bool laminarInterface() const noexcept { return laminarInterface_; }
 
         //- The wetted length L (poreWater unsaturated; empty otherwise)
         const scalarField& wetLength() const noexcept { return wetLength_; }
