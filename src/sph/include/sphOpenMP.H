@@ -90,8 +90,9 @@ namespace threadProfile
     enum phase
     {
         serial, storeOld, advanceFields, advancePositions, keepRates,
-        pressure, search, walls, volumes, eddyViscosity, rates,
-        acceleration, blendRates, checkState, endStep, nPhases
+        pressure, search, walls, volumes, eddyViscosity, closures,
+        skeletonShear, rates, acceleration, blendRates, checkState,
+        endStep, nPhases
     };
 
     //- SPH_THREAD_PROFILE=1 in the environment
@@ -206,42 +207,269 @@ public:
 //  forChunks is called by every thread of the team (or serially), like
 //  "#pragma omp for nowait": no barrier at its end.  Two loops on the same
 //  object need a barrier between them (the team's loops have one: a
-//  reduction or the end of a phase), because a thread resets its own
-//  range at the start of a loop: after a barrier every range is used up,
-//  so a thread that looks at another's range before its owner reset it
-//  finds it empty (it then leaves it to the owner), never stale work.
+//  reduction or the end of a phase).  Each cursor carries the number of
+//  the loop it belongs to (its epoch: every thread of a team counts the
+//  loops it calls, the same sequence on every thread, from setThreads):
+//  a thread that finds another's cursor still at the previous loop knows
+//  that its owner has not started this loop yet (late out of the barrier,
+//  or descheduled) and takes that whole range from the back, starting the
+//  cursor for the owner; the owner then finds its cursor started and only
+//  takes what is left from the front.  So a thread held up before a loop
+//  holds back nothing, one held up inside it at most its chunk.
 //- False if the environment sets SPH_OWNED_SCHEDULE=0: ownedSchedule then
 //  shares its loops as schedule(dynamic, sphChunk), for comparisons
 extern const bool ownedScheduleOn;
 
 class ownedSchedule
 {
-    //- Atomics between two threads' cursors (128 bytes: never one line)
+    //- Atomics between two threads' cursors (128 bytes: never one line);
+    //  the thread's loop count is the next slot, in the same line
     static const int stride_ = 16;
 
-    //- One cursor per thread: its range's next front (low 32 bits) and
-    //  end (high 32 bits)
+    //- Bits of a cursor's front and end (loops of up to 2^28 - 1
+    //  indices; longer ones are split as schedule(static)) and of its
+    //  epoch (the loop count modulo 256: two threads are never more than
+    //  one loop apart on one object)
+    static const int indexBits_ = 28;
+    static const std::uint64_t indexMask_ = (std::uint64_t(1) << 28) - 1;
+    static const std::uint64_t epochMask_ = 255;
+
+    //- One cursor per thread: its range's next front, end and epoch; and
+    //  (the next slot) the thread's own count of loops.  After them (slot
+    //  nCursors_*stride_) the shared next index and epoch of
+    //  SPH_OWNED_SCHEDULE=0's dynamic chunks
     std::unique_ptr<std::atomic<std::uint64_t>[]> cursors_;
 
     //- Threads the cursors are allocated for
     label nCursors_;
 
-    static std::uint64_t pack(const label front, const label end)
+    static std::uint64_t pack
+    (
+        const std::uint64_t epoch,
+        const label front,
+        const label end
+    )
     {
         return
-            (std::uint64_t(std::uint32_t(end)) << 32)
-          | std::uint64_t(std::uint32_t(front));
+            (epoch << (2*indexBits_))
+          | (std::uint64_t(end) << indexBits_)
+          | std::uint64_t(front);
     }
     static label frontOf(const std::uint64_t c)
     {
-        return label(std::uint32_t(c));
+        return label(c & indexMask_);
     }
     static label endOf(const std::uint64_t c)
     {
-        return label(std::uint32_t(c >> 32));
+        return label((c >> indexBits_) & indexMask_);
+    }
+    static std::uint64_t epochOf(const std::uint64_t c)
+    {
+        return c >> (2*indexBits_);
+    }
+
+    //- The range schedule(static) gives thread t of nT over n
+    static void staticRange
+    (
+        const label n,
+        const label nT,
+        const label t,
+        label& begin,
+        label& end
+    )
+    {
+        const label q = n/nT;
+        const label r = n % nT;
+        begin = t*q + (t < r ? t : r);
+        end = begin + q + (t < r ? 1 : 0);
     }
 
 public:
+
+    //- One thread's share of one loop over [0, n): every thread of the
+    //  team makes one at the loop's start (or serially), then takes its
+    //  chunks [f, e) with next until it returns false:
+    //      ownedSchedule::range r(schedule, n, chunk);
+    //      for (label f = 0, e = 0; r.next(f, e);)
+    //          for (label i = f; i < e; ++i) { ... }
+    //  The loop's body stays in the calling function (its sums in
+    //  registers, not captured by a closure).
+    class range
+    {
+        ownedSchedule& s_;
+        const label n_, chunk_;
+        label nT_, t_;
+        std::uint64_t epoch_;
+
+        //- serial: [0, n) once; split: the static range once (a team
+        //  larger than setThreads prepared, or n beyond the cursors);
+        //  owned; dynamic (SPH_OWNED_SCHEDULE=0)
+        enum modes { serial, split, owned, dynamic } mode_;
+
+        //- serial, split: the range given yet; owned: 0 while on the own
+        //  range, then s while stealing from thread t + s
+        label stage_;
+
+    public:
+
+        range(ownedSchedule& s, const label n, const label chunk)
+        :
+            s_(s),
+            n_(n),
+            chunk_(chunk),
+            nT_(nTeamThreads()),
+            t_(threadNo()),
+            epoch_(0),
+            mode_(serial),
+            stage_(0)
+        {
+            if (nT_ == 1) return;
+            if (nT_ > s_.nCursors_ || std::uint64_t(n_) > indexMask_)
+            {
+                mode_ = split;
+                return;
+            }
+
+            // This loop's epoch: the thread's own count (relaxed: only
+            // this thread writes it)
+            std::atomic<std::uint64_t>& count = s_.cursors_[t_*stride_ + 1];
+            epoch_ = (count.load(std::memory_order_relaxed) + 1) & epochMask_;
+            count.store(epoch_, std::memory_order_relaxed);
+
+            if (!ownedScheduleOn)
+            {
+                mode_ = dynamic;
+                return;
+            }
+            mode_ = owned;
+
+            // The own range, as schedule(static) gives it, unless another
+            // thread has started it for this loop already
+            label begin, end;
+            staticRange(n_, nT_, t_, begin, end);
+            std::atomic<std::uint64_t>& own = s_.cursors_[t_*stride_];
+            std::uint64_t c = own.load(std::memory_order_acquire);
+            while (epochOf(c) != epoch_)
+            {
+                if
+                (
+                    own.compare_exchange_weak
+                    (
+                        c, pack(epoch_, begin, end), std::memory_order_acq_rel
+                    )
+                )
+                {
+                    break;
+                }
+            }
+        }
+
+        //- The next chunk [f, e) of this thread; false when none is left
+        bool next(label& f, label& e)
+        {
+            if (mode_ == serial || mode_ == split)
+            {
+                if (stage_) return false;
+                stage_ = 1;
+                if (mode_ == serial)
+                {
+                    f = 0;
+                    e = n_;
+                }
+                else
+                {
+                    staticRange(n_, nT_, t_, f, e);
+                }
+                return f < e;
+            }
+            if (mode_ == dynamic)
+            {
+                // One shared next index, started by the first thread of
+                // the loop (its epoch)
+                std::atomic<std::uint64_t>& shared =
+                    s_.cursors_[s_.nCursors_*stride_];
+                std::uint64_t o = shared.load(std::memory_order_acquire);
+                for (;;)
+                {
+                    const label i = epochOf(o) == epoch_ ? frontOf(o) : 0;
+                    if (i >= n_) return false;
+                    const label i2 = i + chunk_ < n_ ? i + chunk_ : n_;
+                    if
+                    (
+                        shared.compare_exchange_weak
+                        (
+                            o, pack(epoch_, i2, 0), std::memory_order_acq_rel
+                        )
+                    )
+                    {
+                        f = i;
+                        e = i2;
+                        return true;
+                    }
+                }
+            }
+
+            // owned: the own range from the front
+            if (stage_ == 0)
+            {
+                std::atomic<std::uint64_t>& own = s_.cursors_[t_*stride_];
+                std::uint64_t c = own.load(std::memory_order_acquire);
+                while (frontOf(c) < endOf(c))
+                {
+                    const label c0 = frontOf(c);
+                    const label c1 =
+                        c0 + chunk_ < endOf(c) ? c0 + chunk_ : endOf(c);
+                    if
+                    (
+                        own.compare_exchange_weak
+                        (
+                            c, pack(epoch_, c1, endOf(c)),
+                            std::memory_order_acq_rel
+                        )
+                    )
+                    {
+                        f = c0;
+                        e = c1;
+                        return true;
+                    }
+                }
+                stage_ = 1;
+            }
+
+            // Then the others' ranges from the back: a range whose owner
+            // has not started this loop is whole (the thief starts its
+            // cursor)
+            for (; stage_ < nT_; ++stage_)
+            {
+                const label other = (t_ + stage_) % nT_;
+                label oBegin, oEnd;
+                staticRange(n_, nT_, other, oBegin, oEnd);
+                std::atomic<std::uint64_t>& cur = s_.cursors_[other*stride_];
+                std::uint64_t o = cur.load(std::memory_order_acquire);
+                for (;;)
+                {
+                    const bool started = epochOf(o) == epoch_;
+                    const label o0 = started ? frontOf(o) : oBegin;
+                    const label o1 = started ? endOf(o) : oEnd;
+                    if (o0 >= o1) break;
+                    const label o2 = o1 - chunk_ > o0 ? o1 - chunk_ : o0;
+                    if
+                    (
+                        cur.compare_exchange_weak
+                        (
+                            o, pack(epoch_, o0, o2), std::memory_order_acq_rel
+                        )
+                    )
+                    {
+                        f = o2;
+                        e = o1;
+                        return true;
+                    }
+                }
+            }
+            return false;
+        }
+    };
 
     ownedSchedule()
     :
@@ -250,17 +478,20 @@ public:
         setThreads(maxThreads());
     }
 
-    //- Room for teams of n threads (outside a parallel region)
+    //- Room for teams of n threads, every cursor empty and every loop
+    //  count 0 (outside a parallel region, before each region that uses
+    //  the object: the threads' counts must agree)
     void setThreads(const label n)
     {
         if (nCursors_ < n)
         {
-            cursors_.reset(new std::atomic<std::uint64_t>[n*stride_]);
-            for (label t = 0; t < n; ++t)
-            {
-                cursors_[t*stride_].store(0);
-            }
+            cursors_.reset(new std::atomic<std::uint64_t>[(n + 1)*stride_]);
             nCursors_ = n;
+        }
+        for (label t = 0; t <= nCursors_; ++t)
+        {
+            cursors_[t*stride_].store(0);
+            cursors_[t*stride_ + 1].store(0);
         }
     }
 
@@ -268,73 +499,10 @@ public:
     template<class Body>
     void forChunks(const label n, const label chunk, const Body& body)
     {
-        const label nT = nTeamThreads();
-        if (nT == 1)
+        range r(*this, n, chunk);
+        for (label f = 0, e = 0; r.next(f, e);)
         {
-            for (label i = 0; i < n; ++i) body(i);
-            return;
-        }
-        if (nT > nCursors_ || !ownedScheduleOn)
-        {
-            // A team larger than setThreads prepared (not in the solver),
-            // or the comparison SPH_OWNED_SCHEDULE=0
-            #pragma omp for schedule(dynamic, sphChunk) nowait
-            for (label i = 0; i < n; ++i) body(i);
-            return;
-        }
-        const label t = threadNo();
-
-        // This thread's range, as schedule(static) gives it
-        const label q = n/nT;
-        const label r = n % nT;
-        const label begin = t*q + (t < r ? t : r);
-        const label end = begin + q + (t < r ? 1 : 0);
-
-        std::atomic<std::uint64_t>& own = cursors_[t*stride_];
-        own.store(pack(begin, end), std::memory_order_release);
-
-        // The own range from the front
-        std::uint64_t c = own.load(std::memory_order_acquire);
-        while (frontOf(c) < endOf(c))
-        {
-            const label f = frontOf(c);
-            const label f2 = f + chunk < endOf(c) ? f + chunk : endOf(c);
-            if
-            (
-                own.compare_exchange_weak
-                (
-                    c, pack(f2, endOf(c)), std::memory_order_acq_rel
-                )
-            )
-            {
-                for (label i = f; i < f2; ++i) body(i);
-                c = own.load(std::memory_order_acquire);
-            }
-        }
-
-        // Then the others' ranges from the back
-        for (label s = 1; s < nT; ++s)
-        {
-            std::atomic<std::uint64_t>& other =
-                cursors_[((t + s) % nT)*stride_];
-            std::uint64_t o = other.load(std::memory_order_acquire);
-            while (frontOf(o) < endOf(o))
-            {
-                const label e = endOf(o);
-                const label e2 =
-                    e - chunk > frontOf(o) ? e - chunk : frontOf(o);
-                if
-                (
-                    other.compare_exchange_weak
-                    (
-                        o, pack(frontOf(o), e2), std::memory_order_acq_rel
-                    )
-                )
-                {
-                    for (label i = e2; i < e; ++i) body(i);
-                    o = other.load(std::memory_order_acquire);
-                }
-            }
+            for (label i = f; i < e; ++i) body(i);
         }
     }
 };
