@@ -243,6 +243,9 @@ Usage
     suctionStress   0;                  // [Pa] >= 0, poreWater unsaturated
                                         // only: the unsaturated grains'
                                         // friction at P^s + suctionStress
+    interfaceViscosity viscosityModel;  // or laminar: pairs across the
+                                        // skeleton's surface take Morris's
+                                        // laminar term (doc/model.md §3.4)
     turbulence      laminar;            // or { type Smagorinsky; Cs 0.12; }
     turbulentDispersion none;           // or { type SchmidtNumber; sigmaC 0.5; }
     \endverbatim
