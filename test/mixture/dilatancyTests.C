@@ -16,6 +16,16 @@ using namespace Foam;
 namespace
 {
 
+//- A cloud of the case run to t with its state written: the first half of
+//  every restart test below
+autoPtr<SPH::sphCloud> cloudWithStateAt(SPHtest::testCase& tc, const scalar t)
+{
+    autoPtr<SPH::sphCloud> cloud = tc.makeCloud();
+    tc.run(cloud.ref(), t, [](const SPH::sphCloud&){});
+    cloud->writeState();
+    return cloud;
+}
+
 //- The tutorial's column: 0.1 m wide, 0.08 m high, in water 0.1 m deep
 constexpr scalar columnWidth = 0.1, columnHeight = 0.08, waterDepth = 0.1;
 
@@ -304,9 +314,7 @@ TEST_CASE("dilatancy: the structural packing is restarted exactly; a state witho
     {
         SPHtest::testCase tc("test/cases/sedimentBed", "dilatancyRestart");
         withDilatancy(tc);
-        autoPtr<SPH::sphCloud> first = tc.makeCloud();
-        tc.run(first.ref(), 0.004, [](const SPH::sphCloud&){});
-        first->writeState();
+        autoPtr<SPH::sphCloud> first = cloudWithStateAt(tc, 0.004);
         const SPH::mixtureCloud& a =
             dynamic_cast<const SPH::mixtureCloud&>(first());
         const scalarField packing(a.packing());
@@ -325,9 +333,7 @@ TEST_CASE("dilatancy: the structural packing is restarted exactly; a state witho
     SECTION("a state written without it")
     {
         SPHtest::testCase tc("test/cases/sedimentBed", "dilatancyRestartNone");
-        autoPtr<SPH::sphCloud> first = tc.makeCloud();
-        tc.run(first.ref(), 0.002, [](const SPH::sphCloud&){});
-        first->writeState();
+        autoPtr<SPH::sphCloud> first = cloudWithStateAt(tc, 0.002);
         first.clear();
 
         withDilatancy(tc);
@@ -722,9 +728,7 @@ TEST_CASE("dilatancy swellingRatio: the preconsolidation stress is restarted exa
     {
         SPHtest::testCase tc("test/cases/sedimentBed", "swellingRestart");
         withSwelling(tc, true);
-        autoPtr<SPH::sphCloud> first = tc.makeCloud();
-        tc.run(first.ref(), 0.004, [](const SPH::sphCloud&){});
-        first->writeState();
+        autoPtr<SPH::sphCloud> first = cloudWithStateAt(tc, 0.004);
         const SPH::mixtureCloud& a =
             dynamic_cast<const SPH::mixtureCloud&>(first());
         const scalarField pc(a.preconsolidation());
@@ -746,9 +750,7 @@ TEST_CASE("dilatancy swellingRatio: the preconsolidation stress is restarted exa
     {
         SPHtest::testCase tc("test/cases/sedimentBed", "swellingRestartNone");
         withSwelling(tc, false);
-        autoPtr<SPH::sphCloud> first = tc.makeCloud();
-        tc.run(first.ref(), 0.002, [](const SPH::sphCloud&){});
-        first->writeState();
+        autoPtr<SPH::sphCloud> first = cloudWithStateAt(tc, 0.002);
         first.clear();
 
         withSwelling(tc, true);
